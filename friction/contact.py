@@ -1,0 +1,148 @@
+"""Contact of a bobsleigh runner with flat ice (F.A.S.T. 3.0b building block).
+
+The runner is a surface of rocker R (radius of curvature along its length) and
+cross-sectional radius rc, pressed into ice of hardness P by a normal force F. The
+ice does not recover behind the runner (ch. 3), so the contact runs from the
+leading edge, where the penetration is zero, to the lowest point of the runner,
+where it is ``dmax``; seen from above it is a half ellipse (fig. 4.4).
+
+References
+----------
+Poirier, L. (2011), PhD thesis, University of Calgary, section 4.2.1-4.2.2
+(eqs. 4.2-4.9, 4.17-4.19, pp. 82-87) and listing D.2 (pp. 198-203).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+
+def max_penetration_m(
+    normal_load_n: float, hardness_pa: float, rocker_m: float, cross_radius_m: float
+) -> float:
+    """Maximum penetration of a runner into flat ice.
+
+    Parameters
+    ----------
+    normal_load_n : float
+        Normal force of the runner on the ice [N].
+    hardness_pa : float
+        Dynamic ice hardness P [Pa].
+    rocker_m : float
+        Rocker R, the radius of curvature along the runner [m].
+    cross_radius_m : float
+        Cross-sectional radius rc of the runner [m].
+
+    Returns
+    -------
+    float
+        d_max = F / (pi P sqrt(R rc)) [m].
+
+    Notes
+    -----
+    Poirier (2011), eq. 4.9, p. 85: the contact area F/P (eq. 4.2) equated to the half
+    ellipse (pi/2) y_max l_s (eq. 4.3) with the small-depth forms 4.6 and 4.7.
+    Listing: ``dmax = down_force/pi/HI/sqrt(rcurve*r)``.
+    """
+    return normal_load_n / math.pi / hardness_pa / math.sqrt(rocker_m * cross_radius_m)
+
+
+def contact_length_m(depth_m: float, rocker_m: float) -> float:
+    """Contact length of a runner penetrating ``depth_m`` into flat ice.
+
+    Parameters
+    ----------
+    depth_m : float
+        Maximum penetration d_max [m].
+    rocker_m : float
+        Rocker R [m].
+
+    Returns
+    -------
+    float
+        l_s = sqrt(2 R d - d^2) [m].
+
+    Notes
+    -----
+    Poirier (2011), eq. 4.4, p. 83; listing ``l_d = sqrt(2.0*rcurve*dmax-dmax*dmax)``.
+    """
+    return math.sqrt(2.0 * rocker_m * depth_m - depth_m * depth_m)
+
+
+def contact_half_width_m(depth_m, cross_radius_m):
+    """Half width of the contact where the runner penetrates ``depth_m``.
+
+    Parameters
+    ----------
+    depth_m : float or ndarray
+        Local penetration d [m] (d_max for the widest point).
+    cross_radius_m : float
+        Cross-sectional radius rc [m].
+
+    Returns
+    -------
+    float or ndarray
+        y = sqrt(2 rc d - d^2) [m].
+
+    Notes
+    -----
+    Poirier (2011), eq. 4.5, p. 83; listing ``y_max = sqrt(2.0*r*dmax-dmax*dmax)`` and,
+    along the contact, ``y = sqrt(2.0*r*d-d*d)``.
+    """
+    return np.sqrt(2.0 * cross_radius_m * depth_m - depth_m * depth_m)
+
+
+def ploughed_area_m2(depth_m: float, cross_radius_m: float) -> float:
+    """Cross-section of ice ploughed by a runner of radius rc penetrating ``depth_m``.
+
+    Parameters
+    ----------
+    depth_m : float
+        Maximum penetration d_max [m], 0 <= d_max <= rc.
+    cross_radius_m : float
+        Cross-sectional radius rc [m].
+
+    Returns
+    -------
+    float
+        a = rc^2 (pi/2 - arcsin(1 - d/rc)) - (rc - d) sqrt(2 rc d - d^2) [m^2], the
+        circular segment of height d.
+
+    Notes
+    -----
+    Poirier (2011), eqs. 4.16-4.18, p. 86. The ploughing force is P a (eqs. 4.15, 4.19).
+    """
+    r, d = cross_radius_m, depth_m
+    return r * r * (math.pi / 2.0 - math.asin(1.0 - d / r)) + (d - r) * math.sqrt(
+        2.0 * r * d - d * d
+    )
+
+
+def penetration_along_contact_m(z_m, contact_length: float, rocker_m: float):
+    """Penetration d(z) along the contact, as the D.2 listing computes it.
+
+    Parameters
+    ----------
+    z_m : float or ndarray
+        Position along the contact [m]: z = l/2 at the leading edge (first contact,
+        d = 0) down to z = -l/2 at the runner's lowest point (d = d_max).
+    contact_length : float
+        Contact length l [m] (eq. 4.4).
+    rocker_m : float
+        Rocker R [m].
+
+    Returns
+    -------
+    float or ndarray
+        d(z) = sqrt(R^2 - (l/2 + z)^2) - sqrt(R^2 - l^2) [m].
+
+    Notes
+    -----
+    Listing D.2, p. 203 ("July 24, 2010"): ``d = sqrt(rcurve*rcurve-(l_d/2.+z)*(l_d/2.+z))
+    - sqrt(rcurve*rcurve - l_d*l_d)``. At z = -l/2 this gives R - sqrt(R^2 - l^2), which
+    equals d_max exactly when l = sqrt(2 R d_max - d_max^2).
+    """
+    w = contact_length / 2.0 + np.asarray(z_m, dtype=float)
+    return np.sqrt(rocker_m * rocker_m - w * w) - math.sqrt(rocker_m**2 - contact_length**2)

@@ -1,0 +1,1 @@
+"""Sled and runner models."""

@@ -1,0 +1,62 @@
+"""The single ``sled`` command-line entry point.
+
+Each subcommand group lives next to the code it drives and exposes
+``register(subparsers)``, which adds its parsers and sets ``func`` (a callable taking
+the parsed arguments and returning an exit status). Group modules import heavy
+dependencies (MuJoCo, numba kernels, rerun) inside their handlers, so that
+``sled --help`` stays fast.
+
+The CLI is the only layer that prints; the library reports progress through
+callbacks (see :func:`sled.cli_common.progress_bar`).
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+# Modules that contribute subcommands, in the order they appear in ``sled --help``.
+COMMAND_MODULES = (
+    "sled.run_cli",  # sled run, sled bench
+    "sled.replay_cli",  # sled replay
+    "tracks.cli",  # sled track info|export
+    "friction.cli",  # sled friction mu|sweep
+    "friction.hardness_cli",  # sled ice hardness
+    "models.cli",  # sled runner gauge
+    "sled.radar_cli",  # sled radar analyze, sled validate
+)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="sled",
+        description="Bobsleigh descent simulator with F.A.S.T. ice friction (Poirier 2011).",
+    )
+    subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for name in COMMAND_MODULES:
+        module = importlib.import_module(name)
+        module.register(subparsers)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not hasattr(args, "func"):
+        parser.print_help()
+        return 0 if args.command is None else 2
+    try:
+        return int(args.func(args) or 0)
+    except (ValueError, FileNotFoundError, KeyError) as exc:
+        # Bad input: say what was wrong (the message names the file, line and valid range).
+        message = exc.args[0] if isinstance(exc, KeyError) and exc.args else exc
+        print(f"sled {args.command}: error: {message}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,76 @@
+"""The record of one simulated descent, shared by the simulation, the CLI and the recorder.
+
+A :class:`RunResult` holds one row per recorded step (every ``record_every`` physics
+steps). :attr:`RunResult.columns` are the CSV columns, named with their units
+(``time_s``, ``s_m``, ``speed_m_s``, ``normal_N_FL`` ...). Poses and force vectors are
+kept as arrays for the rerun recording.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+#: Runner names: front-left, front-right, rear-left, rear-right (sled frame, x forward, y left).
+RUNNERS = ("FL", "FR", "RL", "RR")
+
+
+@dataclass(frozen=True)
+class Event:
+    """Something that happened during a run, for the text log of a recording."""
+
+    time_s: float
+    kind: str  # "segment" | "kink" | "warning" | "start" | "end"
+    text: str
+
+
+@dataclass
+class RunResult:
+    """One simulated descent.
+
+    Attributes
+    ----------
+    config : Any
+        The run's configuration (a ``sled.simulation.RunConfig``).
+    track : Any
+        The ``tracks`` Track the sled ran on.
+    model : Any
+        The compiled ``mujoco.MjModel`` (sled + track).
+    columns : dict[str, ndarray]
+        One array per CSV column, one row per recorded step, names with units.
+    body_names : tuple[str, ...]
+        Names of the sled's bodies whose poses are recorded.
+    body_pos : ndarray, shape (n, n_bodies, 3)
+        World position of each body frame [m].
+    body_quat_wxyz : ndarray, shape (n, n_bodies, 4)
+        World orientation of each body frame (MuJoCo order w, x, y, z).
+    contact_point : ndarray, shape (n, 4, 3)
+        Contact point of each runner in :data:`RUNNERS` order [m] (nan when airborne).
+    normal_force : ndarray, shape (n, 4, 3)
+        Normal force vector the ice exerts on each runner [N].
+    friction_force : ndarray, shape (n, 4, 3)
+        Friction force vector applied to each runner [N].
+    events : list[Event]
+        Segment entries, kink crossings, warnings.
+    summary : dict
+        The JSON summary (``duration_s``, ``distance_m``, ``exit_speed_m_s`` ...).
+    """
+
+    config: Any
+    track: Any
+    model: Any
+    columns: dict[str, np.ndarray]
+    body_names: tuple[str, ...]
+    body_pos: np.ndarray
+    body_quat_wxyz: np.ndarray
+    contact_point: np.ndarray
+    normal_force: np.ndarray
+    friction_force: np.ndarray
+    events: list[Event] = field(default_factory=list)
+    summary: dict = field(default_factory=dict)
+
+    @property
+    def n_rows(self) -> int:
+        return len(self.columns["time_s"])

@@ -1,0 +1,1 @@
+"""Tracks: survey data of the thesis (app. E), track geometry and meshes."""
