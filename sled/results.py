@@ -74,3 +74,43 @@ class RunResult:
     @property
     def n_rows(self) -> int:
         return len(self.columns["time_s"])
+
+
+def csv_columns(result: RunResult) -> tuple[str, ...]:
+    """The CSV column names of a run, in order (names with units)."""
+    return tuple(result.columns)
+
+
+def write_csv(result: RunResult, path, every: int = 1) -> None:
+    """Write the run's columns as CSV, one row per recorded step (or every ``every`` rows).
+
+    The file is written to a temporary file in the same folder and renamed, so it is
+    never half-written. Numbers are written with 17 significant digits (``%.17g``), so two
+    identical runs give byte-identical files.
+
+    Parameters
+    ----------
+    result : RunResult
+    path : str or Path
+        Output file.
+    every : int
+        Keep one row in ``every`` [-], >= 1.
+    """
+    import os
+    import tempfile
+    from pathlib import Path
+
+    if every < 1:
+        raise ValueError(f"csv every = {every} must be >= 1")
+    path = Path(path)
+    names = csv_columns(result)
+    table = np.column_stack([result.columns[n] for n in names])[::every]
+    fd, tmp = tempfile.mkstemp(dir=path.parent if str(path.parent) else ".", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", newline="") as fh:
+            fh.write(",".join(names) + "\n")
+            np.savetxt(fh, table, fmt="%.17g", delimiter=",")
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise

@@ -1,0 +1,118 @@
+"""Benchmark: bare ``mj_step`` vs the full simulation step, measured in one run on one model.
+
+Prints (or with ``--json`` returns) steps per second of
+
+- ``bare``: ``mujoco.mj_step`` alone on the sled + track model (no applied forces);
+- ``full``: the simulator's step (``mj_step1`` + numba force kernel + ``mj_step2``) with
+  tabulated F.A.S.T. friction, drag and lateral grip, recording off;
+
+their ratio, and the full simulation's real-time factor (simulated / wall time).
+Targets (issue 4): ratio >= 0.5 and real-time factor >= 30 at a 1 ms step.
+
+Usage: ``python scripts/bench_sim.py [--json] [--steps N]`` or ``sled bench [--json]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+
+TARGET_RATIO = 0.5
+TARGET_REALTIME = 30.0
+
+
+def bench(n_steps: int = 20000, repeats: int = 3, track: str = "incline:6.8:1000") -> dict:
+    """Measure bare and full step throughput on the same model; best of ``repeats``."""
+    import importlib.util
+
+    import mujoco
+    import numpy as np
+
+    from sled.simulation import RunConfig, prepare, run_prepared
+
+    model_spec = "fast"
+    if importlib.util.find_spec("friction.table") is None:
+        # Same kernel path (kind 2: bilinear on the load x speed grid) with a stand-in table.
+        model_spec = lambda load_n, speed_m_s: 0.0015 + 0.0 * load_n  # noqa: E731
+    config = RunConfig(
+        sled="2man",
+        track=track,
+        entry_speed_m_s=20.0,
+        friction=model_spec,
+        ice_temp_c=-7.6,
+        record=False,
+        duration_s=n_steps * 1e-3,
+        timestep_s=1e-3,
+    )
+    prep = prepare(config)
+    model, data = prep.model, prep.data
+    run_prepared(prep)  # warm-up: numba compile / cache load
+
+    bare, full = [], []
+    for _ in range(repeats):
+        mujoco.mj_resetData(model, data)
+        data.qpos[:] = prep.qpos0
+        data.qvel[:] = prep.qvel0
+        step = mujoco.mj_step
+        t0 = time.perf_counter()
+        for _ in range(n_steps):
+            step(model, data)
+        bare.append(n_steps / (time.perf_counter() - t0))
+        t0 = time.perf_counter()
+        _, _, _, done = run_prepared(prep)
+        full.append(done / (time.perf_counter() - t0))
+    bare_sps, full_sps = max(bare), max(full)
+    dt = model.opt.timestep
+    return {
+        "model": f"{config.sled} sled on {track}",
+        "friction": "fast"
+        if model_spec == "fast"
+        else "tabulated stand-in (friction.table missing)",
+        "timestep_s": dt,
+        "steps": n_steps,
+        "bare_steps_per_s": bare_sps,
+        "full_steps_per_s": full_sps,
+        "ratio": full_sps / bare_sps,
+        "realtime_factor": full_sps * dt,
+        "target_ratio": TARGET_RATIO,
+        "target_realtime_factor": TARGET_REALTIME,
+        "meets_targets": bool(
+            full_sps / bare_sps >= TARGET_RATIO and full_sps * dt >= TARGET_REALTIME
+        ),
+        "numpy": np.__version__,
+        "mujoco": mujoco.__version__,
+    }
+
+
+def format_report(r: dict) -> str:
+    return "\n".join(
+        [
+            f"model            {r['model']}, friction {r['friction']}, "
+            f"dt {r['timestep_s'] * 1e3:g} ms",
+            f"bare mj_step     {r['bare_steps_per_s']:10.0f} steps/s",
+            f"full simulation  {r['full_steps_per_s']:10.0f} steps/s",
+            f"ratio            {r['ratio']:10.2f}   (target >= {r['target_ratio']})",
+            f"real-time factor {r['realtime_factor']:10.1f}   "
+            f"(target >= {r['target_realtime_factor']})",
+        ]
+    )
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--json", action="store_true", help="print a JSON object")
+    parser.add_argument("--steps", type=int, default=20000, help="steps per measurement")
+    args = parser.parse_args(argv)
+    r = bench(args.steps)
+    if args.json:
+        json.dump(r, sys.stdout, indent=2)
+        sys.stdout.write("\n")
+    else:
+        print(format_report(r))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

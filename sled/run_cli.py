@@ -1,0 +1,246 @@
+"""``sled run`` (one descent) and ``sled bench`` (simulation throughput)."""
+
+from __future__ import annotations
+
+import sys
+
+
+def register(subparsers) -> None:
+    """Add ``run`` and ``bench`` to the ``sled`` parser."""
+    run = subparsers.add_parser(
+        "run",
+        help="simulate a sled down a straight",
+        description=(
+            "Simulate a sled down a surveyed straight in MuJoCo with F.A.S.T. runner "
+            "friction and air drag. Default: the 2-man sled down calgary-c3-c4 at World Cup "
+            "conditions (-7.6 C ice, 1.18 kg/m3 air, 22 m/s entry speed: an assumption)."
+        ),
+    )
+    run.add_argument("--sled", default="2man", choices=("2man", "training"))
+    run.add_argument(
+        "--added-mass",
+        type=float,
+        default=0.0,
+        metavar="KG",
+        help="mass added to the training sled [kg] (p. 116: 0, 30, 60, 70)",
+    )
+    run.add_argument(
+        "--mass",
+        type=float,
+        default=None,
+        metavar="KG",
+        help="total sled mass [kg] (scales every part)",
+    )
+    run.add_argument(
+        "--track",
+        default="calgary-c3-c4",
+        metavar="SPEC",
+        help="track spec (see `sled track info`), e.g. incline:6.8, icehouse",
+    )
+    run.add_argument(
+        "--entry-speed",
+        type=float,
+        default=None,
+        metavar="M_S",
+        help="initial speed along the track [m/s]; negative = up the slope "
+        "(default 22 m/s, assumption for C3-C4)",
+    )
+    run.add_argument(
+        "--start",
+        type=float,
+        default=None,
+        metavar="M",
+        help="along-track start position of the centre of mass [m]",
+    )
+    run.add_argument(
+        "--ice-temp",
+        type=float,
+        default=-7.6,
+        metavar="C",
+        help="ice surface temperature [C] (default -7.6, p. 136)",
+    )
+    run.add_argument(
+        "--friction",
+        default="fast",
+        metavar="MODEL",
+        help="fast | constant:MU | linear:MU0,MU1 (default fast)",
+    )
+    run.add_argument("--rocker", type=float, default=34.0, metavar="M", help="runner rocker [m]")
+    run.add_argument(
+        "--cross-radius",
+        type=float,
+        default=4.75,
+        metavar="MM",
+        help="runner cross-sectional radius [mm]",
+    )
+    drag = run.add_mutually_exclusive_group()
+    drag.add_argument("--cda", type=float, default=None, metavar="M2", help="drag area [m2]")
+    drag.add_argument(
+        "--alpha",
+        type=float,
+        default=None,
+        metavar="KG_M",
+        help="drag constant 1/2 rho Cd A [kg/m]",
+    )
+    run.add_argument("--air-density", type=float, default=None, metavar="KG_M3")
+    run.add_argument(
+        "--pressure",
+        type=float,
+        default=None,
+        metavar="KPA",
+        help="air pressure [kPa] (with --air-temp: eq. 5.6)",
+    )
+    run.add_argument("--air-temp", type=float, default=None, metavar="C")
+    run.add_argument("--timestep", type=float, default=1e-3, metavar="S")
+    run.add_argument(
+        "--duration",
+        type=float,
+        default=None,
+        metavar="S",
+        help="longest simulated time [s] (the run also ends at the track's end)",
+    )
+    run.add_argument("--csv", default=None, metavar="PATH", help="write one row per step")
+    run.add_argument(
+        "--csv-every", type=int, default=1, metavar="N", help="write one CSV row every N steps"
+    )
+    run.add_argument("--rrd", default=None, metavar="PATH", help="write a rerun recording")
+    run.add_argument("--view", action="store_true", help="open the rerun viewer")
+    run.add_argument(
+        "--compare-radar",
+        default=None,
+        metavar="CSV",
+        help="radar speed file to show next to the simulated speed",
+    )
+    run.add_argument(
+        "--radar-csv",
+        default=None,
+        metavar="PATH",
+        help="write a synthetic radar record of the run",
+    )
+    run.add_argument(
+        "--radar-hz",
+        type=float,
+        default=31.25,
+        metavar="HZ",
+        help="synthetic radar sampling rate [Hz] (31.25: Stalker ATS, p. 119)",
+    )
+    run.add_argument("--radar-seed", type=int, default=0, metavar="N")
+    run.add_argument("--json", action="store_true", help="print the summary as JSON")
+    run.add_argument("--no-progress", action="store_true", help="no progress bar")
+    run.set_defaults(func=_run)
+
+    bench = subparsers.add_parser(
+        "bench",
+        help="measure simulation throughput vs bare mj_step",
+        description="Bare mj_step vs full simulation steps/s on one model, measured in one run.",
+    )
+    bench.add_argument("--json", action="store_true")
+    bench.add_argument("--steps", type=int, default=20000)
+    bench.set_defaults(func=_bench)
+
+
+def config_from_args(args):
+    """The :class:`sled.simulation.RunConfig` of parsed ``sled run`` arguments (kPa, mm at
+    the edge converted to SI)."""
+    from sled.simulation import C3_C4_ENTRY_SPEED_M_S, RunConfig
+
+    return RunConfig(
+        sled=args.sled,
+        added_mass_kg=args.added_mass,
+        mass_kg=args.mass,
+        track=args.track,
+        entry_speed_m_s=C3_C4_ENTRY_SPEED_M_S if args.entry_speed is None else args.entry_speed,
+        start_s_m=args.start,
+        ice_temp_c=args.ice_temp,
+        friction=args.friction,
+        rocker_m=args.rocker,
+        cross_radius_m=args.cross_radius * 1e-3,
+        cda_m2=args.cda,
+        alpha_kg_m=args.alpha,
+        air_density_kg_m3=args.air_density,
+        pressure_kpa=args.pressure,
+        air_temp_c=args.air_temp,
+        timestep_s=args.timestep,
+        duration_s=args.duration,
+    )
+
+
+def _optional(module: str, what: str):
+    import importlib
+
+    try:
+        return importlib.import_module(module)
+    except ImportError as exc:
+        raise ValueError(f"{what} needs {module}, which is not available ({exc})") from None
+
+
+def format_summary(s: dict) -> str:
+    """A short human summary of a run."""
+    i = s["inputs"]
+    return "\n".join(
+        [
+            f"{i['sled']} sled ({s['sled_mass_kg']:.0f} kg) on {s['track_name']}",
+            f"  friction {i['friction']}, ice {i['ice_temp_c']:g} C, "
+            f"alpha {s['alpha_kg_m']:.4f} kg/m "
+            f"(air {s['air_density_kg_m3']:.3f} kg/m3)",
+            f"  {s['distance_m']:.2f} m in {s['duration_s']:.3f} s: {s['entry_speed_m_s']:.3f} -> "
+            f"{s['exit_speed_m_s']:.3f} m/s ({s['end']})",
+            f"  mean acceleration {s['mean_acceleration_m_s2']:.4f} m/s2, lossy "
+            f"{s['mean_lossy_acceleration_m_s2']:.4f} m/s2, mean mu {s['mean_mu']:.5f}",
+            f"  energy ledger residual {s['energy_residual_J']:.3g} J "
+            f"(potential drop {s['energy_drop_J']:.1f} J)",
+        ]
+    )
+
+
+def _run(args) -> int:
+    from sled.cli_common import print_json, progress_bar
+    from sled.results import write_csv
+    from sled.simulation import simulate
+
+    config = config_from_args(args)
+    with progress_bar("simulating", enabled=not (args.no_progress or args.json)) as bar:
+        result = simulate(config, progress=bar)
+    if args.csv:
+        write_csv(result, args.csv, every=args.csv_every)
+    if args.radar_csv:
+        radar = _optional("sled.radar", "--radar-csv")
+        t, v = radar.synthetic_radar(
+            result.columns["time_s"],
+            result.columns["speed_m_s"],
+            sampling_hz=args.radar_hz,
+            seed=args.radar_seed,
+        )
+        radar.write_run_csv(args.radar_csv, t, v)
+    if args.rrd or args.view or args.compare_radar:
+        recording = _optional("sled.recording", "--rrd / --view / --compare-radar")
+        recording.record_run(result, path=args.rrd, spawn=args.view, radar=args.compare_radar)
+    if args.json:
+        print_json(result.summary)
+    else:
+        print(format_summary(result.summary))
+    return 0
+
+
+def _bench(args) -> int:
+    import importlib.util
+    from pathlib import Path
+
+    from sled.cli_common import print_json
+
+    path = Path(__file__).resolve().parent.parent / "scripts" / "bench_sim.py"
+    spec = importlib.util.spec_from_file_location("bench_sim", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    report = module.bench(args.steps)
+    if args.json:
+        print_json(report)
+    else:
+        print(module.format_report(report))
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    from sled.cli import main
+
+    sys.exit(main(["run", *sys.argv[1:]]))

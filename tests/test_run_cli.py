@@ -1,0 +1,78 @@
+"""``sled run`` and ``sled bench``: JSON keys, CSV columns, errors (recorded behaviour)."""
+
+import csv
+import json
+
+import pytest
+
+from sled.cli import main
+
+FAST_ARGS = [
+    "run",
+    "--sled",
+    "training",
+    "--track",
+    "incline:6.8:12",
+    "--entry-speed",
+    "2",
+    "--friction",
+    "constant:0.0042",
+    "--alpha",
+    "0.2",
+    "--no-progress",
+]
+
+
+def test_run_json_summary(capsys):
+    assert main([*FAST_ARGS, "--json"]) == 0
+    s = json.loads(capsys.readouterr().out)
+    for key in (
+        "duration_s",
+        "distance_m",
+        "entry_speed_m_s",
+        "exit_speed_m_s",
+        "mean_acceleration_m_s2",
+        "mean_lossy_acceleration_m_s2",
+        "mean_mu",
+        "energy_residual_J",
+        "inputs",
+    ):
+        assert key in s
+    assert s["entry_speed_m_s"] == pytest.approx(2.0, abs=1e-9)
+    assert s["mean_mu"] == pytest.approx(0.0042, rel=1e-9)
+    assert s["inputs"]["friction"] == "constant:0.0042"
+
+
+def test_run_csv_columns_and_every(tmp_path, capsys):
+    path = tmp_path / "run.csv"
+    assert main([*FAST_ARGS, "--csv", str(path), "--csv-every", "10"]) == 0
+    assert "training sled" in capsys.readouterr().out
+    with path.open() as fh:
+        rows = list(csv.reader(fh))
+    header = rows[0]
+    for col in ("time_s", "s_m", "speed_m_s", "normal_N_FL", "normal_N_RR", "mu_FL", "mu_RR"):
+        assert col in header
+    times = [float(r[0]) for r in rows[1:]]
+    assert times[1] - times[0] == pytest.approx(0.01)  # every 10th 1 ms step
+
+
+def test_bad_input_exit_status_2(capsys):
+    assert main([*FAST_ARGS[:-3], "--friction", "constant:abc"]) == 2
+    assert "friction" in capsys.readouterr().err
+    assert main(["run", "--track", "nowhere", "--friction", "constant:0.004"]) == 2
+    assert "valid specs" in capsys.readouterr().err
+
+
+def test_recording_options_are_wired(capsys, monkeypatch):
+    import importlib
+
+    real = importlib.import_module
+
+    def no_recording(name, *a, **k):
+        if name == "sled.recording":
+            raise ImportError("not built")
+        return real(name, *a, **k)
+
+    monkeypatch.setattr(importlib, "import_module", no_recording)
+    assert main([*FAST_ARGS, "--rrd", "x.rrd"]) == 2
+    assert "sled.recording" in capsys.readouterr().err
