@@ -1,0 +1,178 @@
+"""Tabulated runner friction (friction.table): accuracy, cache, range, speed."""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+import pytest
+from numba import njit
+
+from friction import fast
+from friction.table import (
+    RunnerFrictionTable,
+    TableGrid,
+    eval_runner_2d,
+    table_kernel,
+    table_key,
+)
+
+SMALL = TableGrid(n_speed=6, n_ice_temp=5, n_load=4)
+
+
+@pytest.fixture(scope="module")
+def cache_root(tmp_path_factory):
+    return tmp_path_factory.mktemp("bobsled-cache")
+
+
+@pytest.fixture
+def isolated_cache(cache_root, monkeypatch):
+    monkeypatch.setenv("BOBSLED_CACHE", str(cache_root))
+    return cache_root
+
+
+@pytest.fixture(scope="module")
+def default_table(cache_root):
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv("BOBSLED_CACHE", str(cache_root))
+        return RunnerFrictionTable.build()
+
+
+def test_interpolation_error_below_budget(default_table):
+    # Issue 2, item 6: <= 0.2 % vs the fast solver inside the grid. 300 random points
+    # (uniform in log v, T, log F); measured max 5e-4 on the shear (warm, slow corner),
+    # 2e-6 on the ploughing force.
+    err = default_table.max_relative_error(n_points=300, seed=3)
+    assert err["shear"] <= 2e-3
+    assert err["plough"] <= 2e-3
+    assert err["resistance"] <= 2e-3
+
+
+def test_nodes_are_exact(default_table):
+    # At a node the cubic interpolation returns the tabulated value (recorded: 1e-12).
+    g = default_table.grid
+    v, t, w = g.speeds()[7], g.ice_temps()[5], g.loads()[3]
+    assert default_table.resistance(w, v, t) == pytest.approx(
+        default_table.exact(w, v, t), rel=1e-10
+    )
+
+
+def test_cache_is_reused_and_written_atomically(isolated_cache):
+    calls = []
+    first = RunnerFrictionTable.build(grid=SMALL, progress=lambda d, n: calls.append((d, n)))
+    assert calls and calls[-1] == (SMALL.n_speed * SMALL.n_ice_temp * SMALL.n_load,) * 2
+    assert [d for d, _ in calls] == sorted(d for d, _ in calls)
+    assert first.path is not None and first.path.exists()
+    assert not list(first.path.parent.glob("*.tmp"))
+    calls.clear()
+    second = RunnerFrictionTable.build(grid=SMALL, progress=lambda d, n: calls.append((d, n)))
+    assert calls == []  # read from disk, nothing computed
+    np.testing.assert_array_equal(first.log_shear, second.log_shear)
+
+
+def test_key_hashes_every_input():
+    base = dict(
+        grid=SMALL,
+        rocker_m=34.0,
+        cross_radius_m=4.75e-3,
+        corrections=(),
+        conditions=fast.IceConditions(),
+    )
+    variants = [
+        dict(grid=TableGrid(n_speed=7, n_ice_temp=5, n_load=4)),
+        dict(rocker_m=20.0),
+        dict(cross_radius_m=4.0e-3),
+        dict(corrections=("full_width_shear",)),
+        dict(conditions=fast.IceConditions(base_offset_c=3.0)),
+        dict(conditions=fast.IceConditions(runner_superheat_c=0.1)),
+        dict(conditions=fast.IceConditions(ice_thickness_m=0.03)),
+    ]
+    keys = {table_key(**base)} | {table_key(**(base | v)) for v in variants}
+    assert len(keys) == len(variants) + 1
+
+
+def test_corrections_change_the_table(isolated_cache):
+    listing = RunnerFrictionTable.build(grid=SMALL)
+    full = RunnerFrictionTable.build(grid=SMALL, corrections=["full_width_shear"])
+    np.testing.assert_allclose(full.log_shear, listing.log_shear + math.log(2.0), rtol=1e-12)
+
+
+def test_clamps_below_minimum_speed(default_table):
+    # Below 0.5 m/s the table returns the forces at 0.5 m/s (documented clamp).
+    at_min = default_table.resistance(800.0, 0.5, -6.0)
+    assert default_table.resistance(800.0, 0.1, -6.0) == at_min
+    assert default_table.resistance(800.0, 0.0, -6.0) == at_min
+
+
+@pytest.mark.parametrize(
+    "load,speed,temp,match",
+    [
+        (800.0, 26.0, -0.5, r"ice temperature .*\[-25, -1\]"),
+        (800.0, 26.0, -26.0, r"ice temperature .*\[-25, -1\]"),
+        (50.0, 26.0, -6.0, r"normal load .*valid range"),
+        (7000.0, 26.0, -6.0, r"normal load .*valid range"),
+        (800.0, 51.0, -6.0, r"speed .*\[0, 50\]"),
+        (800.0, -1.0, -6.0, r"speed .*\[0, 50\]"),
+        (800.0, math.nan, -6.0, r"speed"),
+    ],
+)
+def test_outside_the_grid_raises(default_table, load, speed, temp, match):
+    with pytest.raises(ValueError, match=match):
+        default_table.resistance(load, speed, temp)
+
+
+def test_numba_kernel_raises_outside_the_grid(default_table):
+    args = default_table.kernel_args()
+    with pytest.raises(ValueError, match="ice temperature"):
+        table_kernel(*args, 800.0, 26.0, 0.0)
+    with pytest.raises(ValueError, match="normal load"):
+        table_kernel(*args, 1e5, 26.0, -6.0)
+
+
+def test_two_d_table_equals_three_d(default_table):
+    # Tensor-product interpolation is separable: slicing at T first gives the same value
+    # (to rounding, 1e-12).
+    t2 = default_table.at_temperature(-7.3)
+    for load, speed in [(300.0, 1.2), (900.0, 26.0), (2500.0, 44.0)]:
+        assert t2.resistance(load, speed) == pytest.approx(
+            default_table.resistance(load, speed, -7.3), rel=1e-12
+        )
+
+
+@njit(cache=True)
+def _loop3(args, loads, speeds, temp):
+    total = 0.0
+    for i in range(loads.shape[0]):
+        p, s = table_kernel(*args, loads[i], speeds[i], temp)
+        total += p + s
+    return total
+
+
+@njit(cache=True)
+def _loop2(args, loads, speeds):
+    total = 0.0
+    for i in range(loads.shape[0]):
+        p, s = eval_runner_2d(*args, loads[i], speeds[i])
+        total += p + s
+    return total
+
+
+def test_numba_evaluation_is_fast(default_table):
+    # Issue 2: <= 2 us per runner from numba code (the simulator calls it 4x per step).
+    # Measured ~0.1-0.2 us (3-D) on this 2-core machine; best of 3 runs of 1e5 calls.
+    n = 100_000
+    rng = np.random.default_rng(0)
+    loads = rng.uniform(300.0, 3000.0, n)
+    speeds = rng.uniform(1.0, 45.0, n)
+    args3 = default_table.kernel_args()
+    args2 = default_table.at_temperature(-6.0).kernel_args()
+    _loop3(args3, loads[:5], speeds[:5], -6.0)
+    _loop2(args2, loads[:5], speeds[:5])
+    for loop, args in ((_loop3, (args3, loads, speeds, -6.0)), (_loop2, (args2, loads, speeds))):
+        best = math.inf
+        for _ in range(3):
+            t0 = time.perf_counter()
+            loop(*args)
+            best = min(best, (time.perf_counter() - t0) / n)
+        assert best <= 2e-6
