@@ -6,7 +6,7 @@ force P a (eqs. 4.15-4.19) plus the Couette shear mu_w v / h summed over the con
 (eq. 4.22) by shear heating and conduction from the runner, and shrinks by slow and
 fast conduction into the ice (eq. 4.29) and by squeeze flow (eq. 4.41), floored at the
 quasi-liquid layer. A 3.2b sled is one front and one rear runner on parallel tracks:
-mu = (sum of resistances) / (sum of normal loads), as the listing does (D.2, p. 207).
+mu = (sum of resistances) / (sum of normal loads), as the listing does (D.2, p. 208).
 
 Two solvers compute the shear force:
 
@@ -47,6 +47,17 @@ CORRECTIONS: dict[str, str] = {
     "narrow_contact": (
         "(d) `h[jlast]` is read with jlast = -1 when the contact is narrower than dy; "
         "skip the squeeze term (and the shear of that step) when no strip is in contact"
+    ),
+    "squeeze_floor": (
+        "(e) the squeeze term uses the outermost strip's h before the quasi-liquid floor; "
+        "where that h is negative the squeeze thickens the layer. Floor it at qll first"
+    ),
+    "exact_squeeze": (
+        "(f) the listing uses the small-angle form sin(t)/(4 t^3) of eq. 4.41; use the "
+        "exact sin(t)/(12 (sin t - (1 - d/rc) t))"
+    ),
+    "drop_initial_shear": (
+        "(g) the listing adds a one-off shear term visc v dy dz / h[0] before the z loop; drop it"
     ),
 }
 
@@ -150,15 +161,51 @@ class SledResult:
 
     @property
     def shear_force_front_n(self) -> float:
+        """Couette shear force of the front runner [N] (eq. 4.21)."""
         return self.front.shear_force_n
 
     @property
     def shear_force_rear_n(self) -> float:
+        """Couette shear force of the rear runner [N] (eq. 4.21)."""
         return self.rear.shear_force_n
 
     @property
     def resistance_n(self) -> float:
+        """Total resistance of both runners [N]."""
         return self.front.resistance_n + self.rear.resistance_n
+
+    @property
+    def contact_length_front_m(self) -> float:
+        """Contact length of the front runner [m] (eq. 4.4)."""
+        return self.front.contact_length_m
+
+    @property
+    def contact_length_rear_m(self) -> float:
+        """Contact length of the rear runner [m] (eq. 4.4)."""
+        return self.rear.contact_length_m
+
+    @property
+    def contact_half_width_front_m(self) -> float:
+        """Contact half width of the front runner [m] (eq. 4.5)."""
+        return self.front.contact_half_width_m
+
+    @property
+    def contact_half_width_rear_m(self) -> float:
+        """Contact half width of the rear runner [m] (eq. 4.5)."""
+        return self.rear.contact_half_width_m
+
+    def summary(self) -> dict[str, float]:
+        """The sled's results under the keys of ``sled friction mu --json`` (SI units)."""
+        return {
+            "mu": self.mu,
+            "plough_force_N": self.plough_force_n,
+            "shear_force_front_N": self.shear_force_front_n,
+            "shear_force_rear_N": self.shear_force_rear_n,
+            "contact_length_front_m": self.contact_length_front_m,
+            "contact_length_rear_m": self.contact_length_rear_m,
+            "contact_half_width_front_m": self.contact_half_width_front_m,
+            "contact_half_width_rear_m": self.contact_half_width_rear_m,
+        }
 
 
 def check_corrections(corrections: Iterable[str]) -> tuple[str, ...]:
@@ -232,6 +279,18 @@ def shear_problem(
     )
 
 
+def plough_force_n(problem: ShearProblem) -> float:
+    """Ploughing force of one runner, P a [N].
+
+    Notes
+    -----
+    Poirier (2011), eqs. 4.15-4.19, p. 86; listing D.2 ``plough_force = HI*A``.
+    """
+    return problem.hardness_pa * contact.ploughed_area_m2(
+        problem.max_penetration_m, problem.cross_radius_m
+    )
+
+
 def _shear_solver(solver: str):
     if solver == "fast":
         from friction._continuum import shear_force_n
@@ -280,16 +339,14 @@ def runner_resistance(
 
     Notes
     -----
-    Poirier (2011), section 4.2, eqs. 4.2-4.41; listing D.2, pp. 187-207.
+    Poirier (2011), section 4.2, eqs. 4.2-4.41; listing D.2, pp. 188-208.
     """
     names = check_corrections(corrections)
     problem = shear_problem(
         normal_load_n, speed_m_s, ice_temp_c, rocker_m, cross_radius_m, conditions
     )
     shear = _shear_solver(solver)(problem, frozenset(names))
-    plough = problem.hardness_pa * contact.ploughed_area_m2(
-        problem.max_penetration_m, problem.cross_radius_m
-    )
+    plough = plough_force_n(problem)
     return RunnerResult(
         normal_load_n=float(normal_load_n),
         speed_m_s=problem.speed_m_s,
@@ -350,7 +407,7 @@ def sled_mu(
 
     Notes
     -----
-    Poirier (2011), section 4.1.4 (p. 81) and listing D.2 (p. 207):
+    Poirier (2011), section 4.1.4 (p. 81) and listing D.2 (p. 208):
     ``frict_coeff = force_total / down_force_tot``.
     """
     if variant != "3.2b":
@@ -358,6 +415,11 @@ def sled_mu(
     front = standard_load_n(STANDARD_FRONT_MASS_KG) if front_load_n is None else front_load_n
     rear = standard_load_n(STANDARD_REAR_MASS_KG) if rear_load_n is None else rear_load_n
     kwargs = dict(solver=solver, corrections=corrections, conditions=conditions)
+    # Validate both runners before the (possibly slow) solves.
+    for load in (front, rear):
+        shear_problem(load, speed_m_s, ice_temp_c, rocker_m, cross_radius_m, conditions)
+    _shear_solver(solver)
+    check_corrections(corrections)
     return SledResult(
         front=runner_resistance(front, speed_m_s, ice_temp_c, rocker_m, cross_radius_m, **kwargs),
         rear=runner_resistance(rear, speed_m_s, ice_temp_c, rocker_m, cross_radius_m, **kwargs),

@@ -1,7 +1,7 @@
 """Ice, water and runner-steel physics used by the F.A.S.T. models.
 
 Every constant is the value of the F.A.S.T. 3.2b listing (Poirier 2011, app. D.2,
-pp. 187-207), with the listing's own comment on its source. Temperatures are in
+pp. 188-208), with the listing's own comment on its source. Temperatures are in
 deg C, as in the thesis' formulas; everything else is SI.
 
 References

@@ -1,0 +1,299 @@
+"""``sled friction ...``: the F.A.S.T. 3.2b friction coefficient from the command line.
+
+``sled friction mu`` evaluates one sled (one front and one rear runner on parallel
+tracks, Poirier 2011, listing D.2) at one ice temperature and speed, or every row of a
+CSV file in one process (``--from-csv``). Loads are given in kg per runner and turned
+into newtons with g as the listing computes it (elevation 0, p. 198); the cross radius
+is given in mm. ``sled friction sweep`` lives in :mod:`friction.sweep_cli`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import time
+from pathlib import Path
+
+#: CSV columns: required, then optional (an empty or missing optional cell takes the
+#: command-line value).
+CSV_REQUIRED = ("ice_temp_c", "speed_m_s")
+CSV_OPTIONAL = ("rocker_m", "cross_radius_mm", "front_load_kg", "rear_load_kg")
+
+
+def register(subparsers) -> None:
+    """Add the ``friction`` group (``mu``, and ``sweep`` from :mod:`friction.sweep_cli`)."""
+    from friction import sweep_cli
+    from friction.fast import (
+        CORRECTIONS,
+        SOLVERS,
+        STANDARD_CROSS_RADIUS_M,
+        STANDARD_FRONT_MASS_KG,
+        STANDARD_REAR_MASS_KG,
+        STANDARD_ROCKER_M,
+    )
+
+    group = subparsers.add_parser(
+        "friction", help="F.A.S.T. 3.2b runner-ice friction (Poirier 2011, ch. 4)"
+    )
+    friction_subparsers = group.add_subparsers(dest="friction_command", metavar="SUBCOMMAND")
+
+    mu = friction_subparsers.add_parser(
+        "mu",
+        help="friction coefficient of a sled at one ice temperature and speed (F.A.S.T. 3.2b)",
+        description=(
+            "Friction coefficient mu = (ploughing + shear of both runners) / (their loads) "
+            "of a sled with one front and one rear runner on parallel tracks (F.A.S.T. 3.2b, "
+            "Poirier 2011, listing D.2). Defaults are the thesis' standard case."
+        ),
+        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+    )
+    mu.add_argument("--ice-temp", type=float, metavar="C", help="ice surface temperature [C]")
+    mu.add_argument("--speed", type=float, metavar="M_S", help="sled speed [m/s]")
+    mu.add_argument("--solver", choices=SOLVERS, default="fast", help="shear solver")
+    # Runner geometry. A `--runner SPEC` option (another group's runner definitions) will
+    # set the rocker and the cross radius; it belongs here, resolved in _geometry().
+    mu.add_argument(
+        "--rocker", type=float, metavar="M", default=STANDARD_ROCKER_M, help="rocker R [m]"
+    )
+    mu.add_argument(
+        "--cross-radius",
+        type=float,
+        metavar="MM",
+        default=STANDARD_CROSS_RADIUS_M * 1e3,
+        help="cross-sectional radius rc [mm]",
+    )
+    mu.add_argument(
+        "--front-load-kg",
+        type=float,
+        metavar="KG",
+        default=STANDARD_FRONT_MASS_KG,
+        help="mass carried by the front runner [kg]",
+    )
+    mu.add_argument(
+        "--rear-load-kg",
+        type=float,
+        metavar="KG",
+        default=STANDARD_REAR_MASS_KG,
+        help="mass carried by the rear runner [kg]",
+    )
+    mu.add_argument(
+        "--correction",
+        action="extend",
+        nargs="+",
+        default=[],
+        metavar="NAME",
+        choices=tuple(CORRECTIONS),
+        help=(
+            "opt-in correction of a listing anomaly (docs/fast_anomalies.md), repeatable: "
+            + ", ".join(CORRECTIONS)
+        ),
+    )
+    mu.add_argument(
+        "--from-csv",
+        type=Path,
+        metavar="FILE",
+        help=(
+            "evaluate every row of FILE (columns ice_temp_c,speed_m_s; optional "
+            "rocker_m,cross_radius_mm,front_load_kg,rear_load_kg)"
+        ),
+    )
+    mu.add_argument("--json", action="store_true", help="print JSON")
+    mu.add_argument("--no-progress", action="store_true", help="no progress bar (--from-csv)")
+    mu.set_defaults(func=_cmd_mu)
+
+    sweep_cli.register(friction_subparsers)
+    group.set_defaults(func=lambda args: _group_help(group))
+
+
+def _group_help(group) -> int:
+    group.print_help()
+    return 0
+
+
+def _geometry(args) -> tuple[float, float]:
+    """Rocker [m] and cross radius [m] from the command line (the --runner SPEC hook)."""
+    return args.rocker, args.cross_radius * 1e-3
+
+
+def _inputs(ice_temp_c, speed_m_s, rocker_m, cross_radius_mm, front_kg, rear_kg, args) -> dict:
+    return {
+        "ice_temp_c": float(ice_temp_c),
+        "speed_m_s": float(speed_m_s),
+        "rocker_m": float(rocker_m),
+        "cross_radius_mm": float(cross_radius_mm),
+        "front_load_kg": float(front_kg),
+        "rear_load_kg": float(rear_kg),
+        "solver": args.solver,
+        "corrections": sorted(set(args.correction)),
+    }
+
+
+def evaluate(inputs: dict) -> dict:
+    """Evaluate one sled from CLI-unit inputs; return its summary plus the inputs.
+
+    Parameters
+    ----------
+    inputs : dict
+        Keys of :func:`_inputs`: temperature [C], speed [m/s], rocker [m], cross radius
+        [mm], loads [kg per runner], solver and corrections.
+
+    Returns
+    -------
+    dict
+        ``SledResult.summary()`` (SI units) followed by the inputs, and the loads in N.
+    """
+    from friction.fast import sled_mu, standard_load_n
+
+    front_n = standard_load_n(inputs["front_load_kg"])
+    rear_n = standard_load_n(inputs["rear_load_kg"])
+    result = sled_mu(
+        inputs["ice_temp_c"],
+        inputs["speed_m_s"],
+        front_n,
+        rear_n,
+        inputs["rocker_m"],
+        inputs["cross_radius_mm"] * 1e-3,
+        solver=inputs["solver"],
+        corrections=inputs["corrections"],
+    )
+    return {**result.summary(), **inputs, "front_load_N": front_n, "rear_load_N": rear_n}
+
+
+def read_rows(path: Path, defaults: dict) -> list[tuple[int, dict]]:
+    """Read ``--from-csv`` rows as (line number, values); missing optional cells take ``defaults``.
+
+    Raises
+    ------
+    FileNotFoundError
+        If ``path`` does not exist.
+    ValueError
+        Naming the file and line of a malformed row, an unknown or missing column.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"{path}: no such file")
+    rows = []
+    with path.open(newline="") as f:
+        reader = csv.DictReader(f)
+        columns = [c.strip() for c in (reader.fieldnames or [])]
+        missing = [c for c in CSV_REQUIRED if c not in columns]
+        if missing:
+            raise ValueError(
+                f"{path}:1: missing column(s) {', '.join(missing)}; "
+                f"required {', '.join(CSV_REQUIRED)}, optional {', '.join(CSV_OPTIONAL)}"
+            )
+        unknown = [c for c in columns if c not in CSV_REQUIRED + CSV_OPTIONAL]
+        if unknown:
+            raise ValueError(
+                f"{path}:1: unknown column(s) {', '.join(unknown)}; valid: "
+                f"{', '.join(CSV_REQUIRED + CSV_OPTIONAL)}"
+            )
+        reader.fieldnames = columns
+        for row in reader:
+            line = reader.line_num
+            values = {}
+            for name in CSV_REQUIRED + CSV_OPTIONAL:
+                cell = (row.get(name) or "").strip()
+                if not cell:
+                    if name in CSV_REQUIRED:
+                        raise ValueError(f"{path}:{line}: empty {name}")
+                    values[name] = defaults[name]
+                    continue
+                try:
+                    values[name] = float(cell)
+                except ValueError:
+                    raise ValueError(f"{path}:{line}: {name} = {cell!r} is not a number") from None
+            rows.append((line, values))
+    if not rows:
+        raise ValueError(f"{path}: no data rows")
+    return rows
+
+
+def _warm_up(solver: str, inputs: dict) -> None:
+    """Compile the numba kernels before timing, without a full thesis-grid run."""
+    from friction import fast
+
+    if solver == "reference":
+        from friction import _reference
+
+        problem = fast.shear_problem(
+            fast.standard_load_n(inputs["front_load_kg"]),
+            inputs["speed_m_s"],
+            inputs["ice_temp_c"],
+            inputs["rocker_m"],
+            inputs["cross_radius_mm"] * 1e-3,
+        )
+        _reference.solve_runner(problem, dz=problem.contact_length_m / 20, dy=1e-5)
+    else:
+        evaluate(inputs)
+
+
+def _cmd_mu(args) -> int:
+    from sled.cli_common import print_json, progress_bar
+
+    rocker_m, cross_radius_m = _geometry(args)
+    defaults = {
+        "rocker_m": rocker_m,
+        "cross_radius_mm": cross_radius_m * 1e3,
+        "front_load_kg": args.front_load_kg,
+        "rear_load_kg": args.rear_load_kg,
+    }
+    if args.from_csv is None:
+        if args.ice_temp is None or args.speed is None:
+            raise ValueError("--ice-temp and --speed are required (or give --from-csv FILE)")
+        inputs = _inputs(args.ice_temp, args.speed, *defaults.values(), args)
+        out = evaluate(inputs)
+        if args.json:
+            print_json(out)
+        else:
+            _print_text(out)
+        return 0
+
+    if args.ice_temp is not None or args.speed is not None:
+        raise ValueError("--from-csv takes temperatures and speeds from the file, not the options")
+    rows = read_rows(args.from_csv, defaults)
+    all_inputs = [
+        (line, _inputs(*[v[c] for c in CSV_REQUIRED + CSV_OPTIONAL], args)) for line, v in rows
+    ]
+    _warm_up(args.solver, all_inputs[0][1])
+    results = []
+    elapsed = 0.0
+    with progress_bar("friction mu", enabled=not args.no_progress) as progress:
+        for i, (line, inputs) in enumerate(all_inputs):
+            t0 = time.perf_counter()
+            try:
+                results.append(evaluate(inputs))
+            except ValueError as exc:
+                raise ValueError(f"{args.from_csv}:{line}: {exc}") from None
+            elapsed += time.perf_counter() - t0
+            progress(i + 1, len(all_inputs))
+    if args.json:
+        print_json({"rows": results, "elapsed_s": elapsed, "solver": args.solver})
+    else:
+        print("ice_temp_c,speed_m_s,rocker_m,cross_radius_mm,front_load_kg,rear_load_kg,mu")
+        for r in results:
+            print(
+                f"{r['ice_temp_c']:g},{r['speed_m_s']:g},{r['rocker_m']:g},"
+                f"{r['cross_radius_mm']:g},{r['front_load_kg']:g},{r['rear_load_kg']:g},"
+                f"{r['mu']:.6g}"
+            )
+        print(f"# {len(results)} rows in {elapsed:.3g} s ({args.solver} solver)")
+    return 0
+
+
+def _print_text(out: dict) -> None:
+    corrections = ", ".join(out["corrections"]) or "none (listing as published)"
+    print(
+        f"F.A.S.T. 3.2b, {out['solver']} solver, corrections: {corrections}\n"
+        f"  ice {out['ice_temp_c']:g} C, speed {out['speed_m_s']:g} m/s, "
+        f"R = {out['rocker_m']:g} m, rc = {out['cross_radius_mm']:g} mm, "
+        f"loads {out['front_load_kg']:g} / {out['rear_load_kg']:g} kg (front / rear)\n"
+        f"  mu                  {out['mu']:.5e}\n"
+        f"  ploughing force     {out['plough_force_N']:.4f} N (both runners)\n"
+        f"  shear force         {out['shear_force_front_N']:.4f} / "
+        f"{out['shear_force_rear_N']:.4f} N (front / rear)\n"
+        f"  contact length      {out['contact_length_front_m'] * 1e3:.2f} / "
+        f"{out['contact_length_rear_m'] * 1e3:.2f} mm\n"
+        f"  contact half width  {out['contact_half_width_front_m'] * 1e3:.4f} / "
+        f"{out['contact_half_width_rear_m'] * 1e3:.4f} mm"
+    )
