@@ -67,6 +67,12 @@ def register(subparsers) -> None:
     )
     run.add_argument("--rocker", type=float, default=34.0, metavar="M", help="runner rocker [m]")
     run.add_argument(
+        "--runner",
+        metavar="SPEC",
+        help="runner profile (designed-front | designed-rear | lg | lg-rear | constant:R): each "
+        "axle gets the profile's effective rocker at its load; replaces --rocker",
+    )
+    run.add_argument(
         "--cross-radius",
         type=float,
         default=4.75,
@@ -154,6 +160,7 @@ def config_from_args(args):
         ice_temp_c=args.ice_temp,
         friction=args.friction,
         rocker_m=args.rocker,
+        runner=args.runner,
         cross_radius_m=args.cross_radius * 1e-3,
         cda_m2=args.cda,
         alpha_kg_m=args.alpha,
@@ -183,6 +190,8 @@ def format_summary(s: dict) -> str:
             f"  friction {i['friction']}, ice {i['ice_temp_c']:g} C, "
             f"alpha {s['alpha_kg_m']:.4f} kg/m "
             f"(air {s['air_density_kg_m3']:.3f} kg/m3)",
+            f"  runners {i['runner'] or 'constant'}: rocker front {s['rocker_front_m']:.1f} m, "
+            f"rear {s['rocker_rear_m']:.1f} m, cross radius {i['cross_radius_m'] * 1e3:g} mm",
             f"  {s['distance_m']:.2f} m in {s['duration_s']:.3f} s: {s['entry_speed_m_s']:.3f} -> "
             f"{s['exit_speed_m_s']:.3f} m/s ({s['end']})",
             f"  mean acceleration {s['mean_acceleration_m_s2']:.4f} m/s2, lossy "

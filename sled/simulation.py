@@ -199,6 +199,36 @@ def callable_grid(func, max_load_n: float) -> np.ndarray:
     return grid
 
 
+def axle_rockers(config, params, weight_n: float) -> tuple[float, float]:
+    """Rocker of the front and of the rear runners for the friction model [m].
+
+    Without ``config.runner`` both are ``params.rocker_m``. With a runner profile spec,
+    each is the profile's effective rocker (``models.runners.Runner.effective_rocker_m``)
+    at that axle's static load per runner (weight split of ``params.front_fraction``),
+    on ice of hardness P(T) (eq. 3.6).
+
+    Parameters
+    ----------
+    config : RunConfig
+    params : models.sled.SledParams
+    weight_n : float
+        Sled weight m g [N].
+    """
+    if config.runner is None:
+        return params.rocker_m, params.rocker_m
+    from friction.ice import ice_hardness_pa
+    from models.runners import runner_from_spec
+
+    runner = runner_from_spec(config.runner)
+    hardness = ice_hardness_pa(config.ice_temp_c)
+    front_load = weight_n * params.front_fraction / 2.0
+    rear_load = weight_n * (1.0 - params.front_fraction) / 2.0
+    return (
+        runner.effective_rocker_m(front_load, hardness, params.cross_radius_m),
+        runner.effective_rocker_m(rear_load, hardness, params.cross_radius_m),
+    )
+
+
 def fast_table(rocker_m: float, cross_radius_m: float, ice_temp_c: float, progress=None):
     """The F.A.S.T. runner table at one ice temperature, as the step kernel takes it.
 
@@ -256,6 +286,10 @@ class RunConfig:
         ``"fast"``, ``"constant:MU"``, ``"linear:MU0,MU1"`` or ``mu(load_n, speed_m_s)``.
     rocker_m, cross_radius_m : float
         Runner rocker and cross-sectional radius [m].
+    runner : str, optional
+        Runner profile spec (``models.runners.runner_from_spec``: ``designed-front``,
+        ``lg``, ``constant:R`` ...). Each axle's runners then get the profile's effective
+        rocker at their own static load; it replaces ``rocker_m``.
     cda_m2, alpha_kg_m : float, optional
         Drag area [m^2] or drag constant [kg/m] (give at most one); default: the sled's.
     air_density_kg_m3 : float, optional
@@ -291,6 +325,7 @@ class RunConfig:
     friction: object = "fast"
     rocker_m: float = 34.0
     cross_radius_m: float = 4.75e-3
+    runner: str | None = None
     cda_m2: float | None = None
     alpha_kg_m: float | None = None
     air_density_kg_m3: float | None = None
@@ -633,7 +668,7 @@ def _step_kernel(sd, energy, xfrc, idx, par, st, trk, grid, rec):
         for c in range(3):
             vt[c] = v[c] - vn * nrm[c]
         vslide = math.sqrt(_dot3(vt, vt))
-        total, plough, shear = runner_resistance(par, grid, load, vslide)
+        total, plough, shear = runner_resistance(par, grid[r // 2], load, vslide)
         scale = total / max(vslide, par[P_VEPS])
         # runner lateral axis in the ice plane: n x (runner heading)
         xa = sd[idx[I_XAX + r] : idx[I_XAX + r] + 3]
@@ -792,6 +827,7 @@ class Prepared:
     par: np.ndarray
     trk: np.ndarray
     grid: np.ndarray
+    rockers_m: tuple[float, float]
     alpha_kg_m: float
     air_density_kg_m3: float
     friction: FrictionModel
@@ -913,13 +949,18 @@ def prepare(config: RunConfig, table_progress=None) -> Prepared:
     static_load = mass * G / 2.0  # the heavier axle carries at most ~ all / 2 per runner
     max_load = GRID_LOAD_FACTOR * static_load
     par = np.zeros(N_PAR)
-    grid = np.zeros((2, 4, 4))
+    rockers = axle_rockers(config, params, mass * G)
+    grid = np.zeros((2, 2, 4, 4))  # [axle (front, rear), plane (plough, shear), ...]
     if friction.kind == "fast":
-        par[P_FT : P_FT + 8], grid = fast_table(
-            params.rocker_m, params.cross_radius_m, config.ice_temp_c, progress=table_progress
-        )
+        tables = [
+            fast_table(rocker, params.cross_radius_m, config.ice_temp_c, progress=table_progress)
+            for rocker in rockers
+        ]
+        # Both tables share friction.table's default grid, hence the same scalars.
+        par[P_FT : P_FT + 8] = tables[0][0]
+        grid = np.stack([logs for _, logs in tables])
     elif friction.kind == "callable":
-        grid = callable_grid(friction.func, max_load)
+        grid = np.stack([callable_grid(friction.func, max_load)] * 2)
     par[P_DT] = dt
     par[P_G] = -model.opt.gravity[2]
     par[P_MASS] = mass
@@ -952,6 +993,7 @@ def prepare(config: RunConfig, table_progress=None) -> Prepared:
         par=par,
         trk=_track_table(track),
         grid=np.ascontiguousarray(grid),
+        rockers_m=rockers,
         alpha_kg_m=alpha,
         air_density_kg_m3=rho,
         friction=friction,
@@ -1143,6 +1185,8 @@ def _summary(prep: Prepared, c: dict, end_text: str) -> dict:
         "end": end_text,
         "sled_mass_kg": float(prep.par[P_MASS]),
         "alpha_kg_m": prep.alpha_kg_m,
+        "rocker_front_m": prep.rockers_m[0],
+        "rocker_rear_m": prep.rockers_m[1],
         "air_density_kg_m3": prep.air_density_kg_m3,
         "start_s_m": prep.start_s_m,
         "track_name": prep.track.name,

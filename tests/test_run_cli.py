@@ -76,3 +76,23 @@ def test_recording_options_are_wired(capsys, monkeypatch):
     monkeypatch.setattr(importlib, "import_module", no_recording)
     assert main([*FAST_ARGS, "--rrd", "x.rrd"]) == 2
     assert "sled.recording" in capsys.readouterr().err
+
+
+def test_runner_profile_sets_each_axle_rocker():
+    """`--runner SPEC` gives each axle the profile's effective rocker at its own load.
+
+    A constant-rocker profile must reproduce the bare rocker (models.runners returns its
+    own R to 1e-8), and the LG profile (eq. 2.15) is flatter than 34 m at these loads
+    (docs/runners.md: about 43 m front, 42 m rear), with the lighter front runners on
+    the flatter part of the profile.
+    """
+    from models.sled import build_sled_spec
+    from sled.simulation import RunConfig, axle_rockers
+
+    _, params = build_sled_spec("2man")
+    weight = params.mass_kg * 9.81
+    constant = axle_rockers(RunConfig(runner="constant:34"), params, weight)
+    assert constant == pytest.approx((34.0, 34.0), rel=1e-6)
+    front, rear = axle_rockers(RunConfig(runner="lg"), params, weight)
+    assert 38.0 < rear < front < 48.0
+    assert axle_rockers(RunConfig(), params, weight) == (params.rocker_m, params.rocker_m)
