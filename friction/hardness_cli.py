@@ -135,20 +135,12 @@ def _plot(path: str, names: list[str], results) -> None:
 
 
 def save_figure(fig, path) -> None:
-    """Write a matplotlib figure atomically (temporary file in the same folder, rename)."""
-    import os
-    import tempfile
-    from pathlib import Path
-
+    """Write a matplotlib figure atomically and close it."""
     import matplotlib.pyplot as plt
 
-    target = Path(path)
-    fd, tmp = tempfile.mkstemp(dir=target.parent, suffix=target.suffix or ".png")
-    os.close(fd)
+    from sled.fileio import save_figure as save_atomically
+
     try:
-        fig.savefig(tmp)
-        os.replace(tmp, target)
+        save_atomically(fig, path)
     finally:
         plt.close(fig)
-        if os.path.exists(tmp):
-            os.unlink(tmp)

@@ -161,7 +161,7 @@ def _plot_gauge(path, label, runner, z, g, rocker, a) -> None:
     import matplotlib.pyplot as plt
     import numpy as np
 
-    from friction.hardness_cli import save_figure
+    from friction.hardness_cli import save_figure  # closes the figure too
 
     fine = np.linspace(*runner.span_m, 801)
     fig, axes = plt.subplots(3, 1, figsize=(7, 8), sharex=True)

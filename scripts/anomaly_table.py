@@ -20,14 +20,13 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import sys
-import tempfile
 from pathlib import Path
 
 from tqdm import tqdm
 
 from friction import _reference, fast
+from sled.fileio import write_text
 
 START, END = "<!-- anomaly-table:start -->", "<!-- anomaly-table:end -->"
 
@@ -108,11 +107,7 @@ def write_between_markers(doc: Path, text: str) -> None:
     if START not in src or END not in src:
         raise ValueError(f"{doc}: markers {START} / {END} not found")
     new = src[: src.index(START) + len(START)] + "\n" + text + "\n" + src[src.index(END) :]
-    fd, tmp = tempfile.mkstemp(dir=doc.parent, prefix=doc.name, suffix=".tmp")
-    with os.fdopen(fd, "w") as f:
-        f.write(new)
-    os.chmod(tmp, doc.stat().st_mode & 0o777)  # keep the doc's permissions
-    os.replace(tmp, doc)
+    write_text(doc, new)
 
 
 def main(argv=None) -> int:

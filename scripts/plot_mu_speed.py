@@ -16,9 +16,7 @@ Writes ``fig_4_11_mu_speed.png`` and ``fig_4_16_mu_speed.png`` in DIR (default
 from __future__ import annotations
 
 import argparse
-import os
 import sys
-import tempfile
 from pathlib import Path
 
 import matplotlib
@@ -28,6 +26,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from friction import fast
+from sled.fileio import save_figure
 
 #: The listing's speed loop, p. 201: v = 1 step 1.25 while v <= 10, then step 2.5 to 41.
 LISTING_SPEEDS = tuple(np.concatenate([1.0 + 1.25 * np.arange(8), 11.0 + 2.5 * np.arange(13)]))
@@ -41,19 +40,6 @@ FIGURES = {
 def mu_curve(ice_temp_c: float, speeds, corrections=()) -> np.ndarray:
     """mu of the standard sled at each speed [m/s] (fast solver)."""
     return np.array([fast.sled_mu(ice_temp_c, v, corrections=corrections).mu for v in speeds])
-
-
-def save_figure(fig, path: Path) -> None:
-    """Write a figure to PNG atomically (temporary file in the same folder + rename)."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name + ".", suffix=".tmp")
-    os.close(fd)
-    try:
-        fig.savefig(tmp, format="png", dpi=120)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 def plot(out: Path, corrections=()) -> list[Path]:
@@ -76,7 +62,7 @@ def plot(out: Path, corrections=()) -> list[Path]:
         ax.legend(title="ice surface", fontsize=8)
         fig.tight_layout()
         path = out / name
-        save_figure(fig, path)
+        save_figure(fig, path, dpi=120)
         plt.close(fig)
         written.append(path)
     return written

@@ -33,14 +33,14 @@ from __future__ import annotations
 import csv
 import math
 import os
-import tempfile
-from collections.abc import Callable, Iterator, Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from friction.ice import ValidRange
+from sled.fileio import save_figure, write_text
 
 G = 9.81  #: gravitational acceleration of ch. 5 [m/s^2] (Poirier 2011, p. 124, with eq. 5.1)
 
@@ -891,23 +891,6 @@ def analyze_manifest(manifest_path, *, exact_slope: bool = False, g: float = G):
 # --------------------------------------------------------------------------------------
 
 
-def _atomic_write(path: Path, write: Callable[[Path], None]) -> None:
-    """Call ``write(tmp)`` on a temporary file next to ``path``, then rename it to ``path``."""
-    path = Path(path)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=path.suffix)
-    os.close(fd)
-    try:
-        write(Path(tmp))
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
-
-def _atomic_write_text(path: Path, text: str) -> None:
-    _atomic_write(path, lambda tmp: tmp.write_text(text, encoding="utf-8"))
-
-
 def write_run_csv(path: str | os.PathLike, time_s, speed_m_s) -> None:
     """Write a run file (header ``time_s,speed_m_s``) atomically.
 
@@ -931,7 +914,7 @@ def write_run_csv(path: str | os.PathLike, time_s, speed_m_s) -> None:
     if np.any(v < 0):
         raise ValueError("speed_m_s must be >= 0 (a radar speed)")
     body = "".join(f"{ti:.10g},{vi:.10g}\n" for ti, vi in zip(t, v, strict=True))
-    _atomic_write_text(Path(path), "time_s,speed_m_s\n" + body)
+    write_text(path, "time_s,speed_m_s\n" + body)
 
 
 def synthetic_radar(
@@ -1217,7 +1200,7 @@ def make_synthetic_campaign(
             cells.append(f"{slope_sd_deg:g}")
         lines.append(",".join(cells))
     manifest = out / "manifest.csv"
-    _atomic_write_text(manifest, "\n".join(lines) + "\n")
+    write_text(manifest, "\n".join(lines) + "\n")
     return manifest
 
 
@@ -1282,5 +1265,5 @@ def plot_analysis(analysis: RadarAnalysis, path: str | os.PathLike) -> None:
     right.set_title("eq. 5.9 (fig. 5.11)")
     right.legend(fontsize=7)
     path = Path(path)
-    _atomic_write(path, lambda tmp: fig.savefig(tmp, format=path.suffix.lstrip(".") or "png"))
+    save_figure(fig, path)
     plt.close(fig)

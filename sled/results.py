@@ -96,21 +96,12 @@ def write_csv(result: RunResult, path, every: int = 1) -> None:
     every : int
         Keep one row in ``every`` [-], >= 1.
     """
-    import os
-    import tempfile
-    from pathlib import Path
+    from sled.fileio import atomic_path
 
     if every < 1:
         raise ValueError(f"csv every = {every} must be >= 1")
-    path = Path(path)
     names = csv_columns(result)
     table = np.column_stack([result.columns[n] for n in names])[::every]
-    fd, tmp = tempfile.mkstemp(dir=path.parent if str(path.parent) else ".", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", newline="") as fh:
-            fh.write(",".join(names) + "\n")
-            np.savetxt(fh, table, fmt="%.17g", delimiter=",")
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    with atomic_path(path) as tmp, open(tmp, "w", newline="") as fh:
+        fh.write(",".join(names) + "\n")
+        np.savetxt(fh, table, fmt="%.17g", delimiter=",")
