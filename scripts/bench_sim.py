@@ -9,6 +9,11 @@ Prints (or with ``--json`` returns) steps per second of
 their ratio, and the full simulation's real-time factor (simulated / wall time).
 Targets (issue 4): ratio >= 0.5 and real-time factor >= 30 at a 1 ms step.
 
+It also times a recorded run against the same run unrecorded (issue 5: a recorded run
+at the default logging rate is at most 20 % slower), on a 20 s descent: the recording
+has a fixed cost of a few tens of ms (layout, track mesh, file footer), so on runs of a
+few seconds its relative overhead is larger.
+
 Usage: ``python scripts/bench_sim.py [--json] [--steps N]`` or ``sled bench [--json]``.
 """
 
@@ -21,26 +26,21 @@ import time
 
 TARGET_RATIO = 0.5
 TARGET_REALTIME = 30.0
+TARGET_RECORDING_OVERHEAD = 0.20
 
 
 def bench(n_steps: int = 20000, repeats: int = 3, track: str = "incline:6.8:1000") -> dict:
     """Measure bare and full step throughput on the same model; best of ``repeats``."""
-    import importlib.util
-
     import mujoco
     import numpy as np
 
     from sled.simulation import RunConfig, prepare, run_prepared
 
-    model_spec = "fast"
-    if importlib.util.find_spec("friction.table") is None:
-        # Same kernel path (kind 2: bilinear on the load x speed grid) with a stand-in table.
-        model_spec = lambda load_n, speed_m_s: 0.0015 + 0.0 * load_n  # noqa: E731
     config = RunConfig(
         sled="2man",
         track=track,
         entry_speed_m_s=20.0,
-        friction=model_spec,
+        friction="fast",
         ice_temp_c=-7.6,
         record=False,
         duration_s=n_steps * 1e-3,
@@ -67,9 +67,7 @@ def bench(n_steps: int = 20000, repeats: int = 3, track: str = "incline:6.8:1000
     dt = model.opt.timestep
     return {
         "model": f"{config.sled} sled on {track}",
-        "friction": "fast"
-        if model_spec == "fast"
-        else "tabulated stand-in (friction.table missing)",
+        "friction": "fast (tabulated F.A.S.T.)",
         "timestep_s": dt,
         "steps": n_steps,
         "bare_steps_per_s": bare_sps,
@@ -86,6 +84,47 @@ def bench(n_steps: int = 20000, repeats: int = 3, track: str = "incline:6.8:1000
     }
 
 
+def bench_recording(
+    duration_s: float = 20.0, repeats: int = 3, track: str = "incline:6.8:1000"
+) -> dict:
+    """Time ``simulate`` alone and ``simulate`` + ``record_run`` (default logging rate)."""
+    import tempfile
+    from pathlib import Path
+
+    from sled.recording import record_run
+    from sled.simulation import RunConfig, simulate
+
+    config = RunConfig(
+        sled="2man",
+        track=track,
+        entry_speed_m_s=20.0,
+        friction="fast",
+        ice_temp_c=-7.6,
+        duration_s=duration_s,
+        timestep_s=1e-3,
+    )
+    with tempfile.TemporaryDirectory() as tmp:
+        rrd = Path(tmp) / "run.rrd"
+        record_run(simulate(config), rrd)  # warm-up: numba, rerun import, mesh code
+        plain, recorded = [], []
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            simulate(config)
+            plain.append(time.perf_counter() - t0)
+            t0 = time.perf_counter()
+            record_run(simulate(config), rrd)
+            recorded.append(time.perf_counter() - t0)
+    overhead = min(recorded) / min(plain) - 1.0
+    return {
+        "recording_duration_s": duration_s,
+        "unrecorded_s": min(plain),
+        "recorded_s": min(recorded),
+        "recording_overhead": overhead,
+        "target_recording_overhead": TARGET_RECORDING_OVERHEAD,
+        "meets_recording_target": bool(overhead <= TARGET_RECORDING_OVERHEAD),
+    }
+
+
 def format_report(r: dict) -> str:
     return "\n".join(
         [
@@ -97,6 +136,15 @@ def format_report(r: dict) -> str:
             f"real-time factor {r['realtime_factor']:10.1f}   "
             f"(target >= {r['target_realtime_factor']})",
         ]
+        + (
+            [
+                f"recording        {r['recording_overhead'] * 100:9.1f} %  slower over a "
+                f"{r['recording_duration_s']:g} s run "
+                f"(target <= {r['target_recording_overhead'] * 100:g} %)"
+            ]
+            if "recording_overhead" in r
+            else []
+        )
     )
 
 
@@ -104,8 +152,11 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", action="store_true", help="print a JSON object")
     parser.add_argument("--steps", type=int, default=20000, help="steps per measurement")
+    parser.add_argument("--no-recording", action="store_true", help="skip the recording timing")
     args = parser.parse_args(argv)
     r = bench(args.steps)
+    if not args.no_recording:
+        r.update(bench_recording())
     if args.json:
         json.dump(r, sys.stdout, indent=2)
         sys.stdout.write("\n")

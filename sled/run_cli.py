@@ -141,7 +141,10 @@ def register(subparsers) -> None:
         description="Bare mj_step vs full simulation steps/s on one model, measured in one run.",
     )
     bench.add_argument("--json", action="store_true")
-    bench.add_argument("--steps", type=int, default=20000)
+    bench.add_argument("--steps", type=int, default=20000, help="steps per measurement")
+    bench.add_argument(
+        "--no-recording", action="store_true", help="skip timing a recorded run (issue 5)"
+    )
     bench.set_defaults(func=_bench)
 
 
@@ -208,6 +211,10 @@ def _run(args) -> int:
     from sled.simulation import simulate
 
     config = config_from_args(args)
+    if args.compare_radar and not (args.rrd or args.view):
+        raise ValueError(
+            "--compare-radar overlays the radar on a recording: add --rrd PATH or --view"
+        )
     with progress_bar("simulating", enabled=not (args.no_progress or args.json)) as bar:
         result = simulate(config, progress=bar)
     if args.csv:
@@ -223,7 +230,10 @@ def _run(args) -> int:
         radar.write_run_csv(args.radar_csv, t, v)
     if args.rrd or args.view or args.compare_radar:
         recording = _optional("sled.recording", "--rrd / --view / --compare-radar")
-        recording.record_run(result, path=args.rrd, spawn=args.view, radar=args.compare_radar)
+        with progress_bar("recording", enabled=not (args.no_progress or args.json)) as bar:
+            recording.record_run(
+                result, path=args.rrd, spawn=args.view, radar=args.compare_radar, progress=bar
+            )
     if args.json:
         print_json(result.summary)
     else:
@@ -242,6 +252,8 @@ def _bench(args) -> int:
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     report = module.bench(args.steps)
+    if not args.no_recording:
+        report.update(module.bench_recording())
     if args.json:
         print_json(report)
     else:

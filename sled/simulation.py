@@ -1088,6 +1088,7 @@ def run_prepared(prep: Prepared, progress=None, check_every: int = 1000):
     status = STATUS_RUNNING
     n_total = prep.n_steps
     k = 0
+    done_permille = 0
     while k < n_total:
         chunk_end = min(k + check_every, n_total)
         if recording and rec.shape[0] - int(st[S_ROW]) < (chunk_end - k) // every + 2:
@@ -1104,10 +1105,24 @@ def run_prepared(prep: Prepared, progress=None, check_every: int = 1000):
         if not np.all(np.isfinite(data.qvel)):
             raise SimulationError(f"non-finite velocity at t = {data.time:.4f} s")
         if progress is not None:
-            progress(k, n_total)
+            done_permille = max(done_permille, _progress_permille(prep, data, k))
+            progress(1000 if status else done_permille, 1000)
         if status:
             break
     return rec, int(st[S_ROW]), status, k
+
+
+def _progress_permille(prep: Prepared, data, k: int) -> int:
+    """How far a run is, in 1/1000: the larger of the time used (of the longest duration)
+    and the distance covered towards the end of the track the sled is heading for."""
+    root = prep.model.body("sled").id
+    s_now = float(prep.track.project(data.subtree_com[root])[0])
+    lo, hi = prep.par[P_S_LO], prep.par[P_S_HI]
+    heading_up = prep.config.entry_speed_m_s < 0
+    span = (prep.start_s_m - lo) if heading_up else (hi - prep.start_s_m)
+    covered = (prep.start_s_m - s_now) if heading_up else (s_now - prep.start_s_m)
+    fraction = max(k / prep.n_steps, covered / span if span > 0 else 0.0)
+    return int(1000 * min(max(fraction, 0.0), 1.0))
 
 
 def _result(prep: Prepared, rec: np.ndarray, status: int, steps: int) -> RunResult:
