@@ -43,6 +43,7 @@ import numpy as np
 from friction.ice import ValidRange
 from friction.table import eval_runner_2d
 from sled.results import RUNNERS, Event, RunResult
+from tracks.geometry import CrestContactCorrection
 
 # -- air ---------------------------------------------------------------------------------
 R_DRY_AIR = 287.0  #: specific gas constant of dry air [J/kg/K] (Poirier 2011, p. 129)
@@ -469,7 +470,8 @@ S_FG = 40  # 12: grip forces applied in the previous step
 S_FD = 52  # 3: drag + lift force applied in the previous step
 S_WROLL, S_WSTEER = 55, 56  # joint velocities of the previous step
 S_NORMAL = 57  # 3: ice normal of the previous step
-N_ST = 60
+S_S_NOW = 60  # along-track position of this step (for the crest-contact correction)
+N_ST = 61
 
 STATUS_RUNNING, STATUS_END, STATUS_START = 0, 1, 2
 
@@ -545,6 +547,8 @@ def _track_frame(trk, com, hint):
     """
     n = trk.shape[0]
     i = min(max(int(hint), 0), n - 2)
+    direction = 0  # walk one way only: on a crest a point can project past the end of
+    # row i and before the start of row i + 1, which would bounce forever
     while True:
         u = (
             (com[0] - trk[i, 1]) * trk[i, 4]
@@ -552,10 +556,12 @@ def _track_frame(trk, com, hint):
             + (com[2] - trk[i, 3]) * trk[i, 6]
         )
         ds = trk[i + 1, 0] - trk[i, 0]
-        if u > ds and i < n - 2:
+        if u > ds and i < n - 2 and direction >= 0:
             i += 1
-        elif u < 0.0 and i > 0:
+            direction = 1
+        elif u < 0.0 and i > 0 and direction <= 0:
             i -= 1
+            direction = -1
         else:
             break
     f = min(max(u / ds, 0.0), 1.0)
@@ -596,6 +602,7 @@ def _step_kernel(sd, energy, xfrc, idx, par, st, trk, grid, rec):
     vcom = sd[idx[I_COMVEL] : idx[I_COMVEL] + 3]
     s, seg, t, nrm, lat, off = _track_frame(trk, com, st[S_SEG])
     st[S_SEG] = seg
+    st[S_S_NOW] = s
     speed = _dot3(vcom, t)
     sin_theta = -t[2]  # t = (cos, 0, -sin) on a straight descending towards +x
     # MjData.energy (mj_step1 computes it for state k; the e_* sensors lag one step)
@@ -828,6 +835,7 @@ class Prepared:
     trk: np.ndarray
     grid: np.ndarray
     rockers_m: tuple[float, float]
+    crest: CrestContactCorrection
     alpha_kg_m: float
     air_density_kg_m3: float
     friction: FrictionModel
@@ -994,6 +1002,7 @@ def prepare(config: RunConfig, table_progress=None) -> Prepared:
         trk=_track_table(track),
         grid=np.ascontiguousarray(grid),
         rockers_m=rockers,
+        crest=CrestContactCorrection(model, track),
         alpha_kg_m=alpha,
         air_density_kg_m3=rho,
         friction=friction,
@@ -1085,6 +1094,10 @@ def run_prepared(prep: Prepared, progress=None, check_every: int = 1000):
     sd, energy, xfrc = data.sensordata, data.energy, data.xfrc_applied
     idx, par, trk, grid = prep.idx, prep.par, prep.trk, prep.grid
     step1, step2, kernel = mujoco.mj_step1, mujoco.mj_step2, _step_kernel
+    # MuJoCo's contact rows omit the curvature term on the track's crest discs: add it
+    # while the sled is on or next to one (tracks.geometry.CrestContactCorrection).
+    crest = prep.crest
+    crest_margin = prep.params.axle_distance_m + 2.0 * prep.params.runner_overhang_m
     status = STATUS_RUNNING
     n_total = prep.n_steps
     k = 0
@@ -1099,6 +1112,8 @@ def run_prepared(prep: Prepared, progress=None, check_every: int = 1000):
             status = kernel(sd, energy, xfrc, idx, par, st, trk, grid, rec)
             if status:
                 break
+            if crest.active and crest.near(st[S_S_NOW], crest_margin):
+                crest.apply(model, data)
             step2(model, data)
             k += 1
         check_warnings(data, data.time)

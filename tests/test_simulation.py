@@ -226,3 +226,27 @@ def test_bad_inputs():
         prepare(RunConfig(cda_m2=0.2, alpha_kg_m=0.1, friction="constant:0.004"))
     with pytest.raises(ValueError, match="start position"):
         prepare(RunConfig(track="incline:6.8:20", start_s_m=50.0, friction="constant:0.004"))
+
+
+def test_crest_load_follows_centripetal_expectation():
+    """Over C3-C4's rounded crest (R = 476 m, table E.5 kink 4.59 -> 5.30 deg) the runner
+    loads carry m (g cos(theta) - v^2 / R), not m g cos(theta), and never lift off.
+
+    Without tracks.geometry.CrestContactCorrection the contacts drift open (MuJoCo omits
+    the dJ/dt qvel term) and the total load fell to 25 % of m g cos(theta) here. 2 % covers
+    the soft contact's lag where the curvature switches on (docs/tracks.md).
+    """
+    from sled.simulation import RunConfig, simulate
+
+    result = simulate(RunConfig(entry_speed_m_s=22.0))
+    c = result.columns
+    load = sum(c[f"normal_N_{r}"] for r in ("FL", "FR", "RL", "RR"))
+    theta = np.radians(c["slope_deg"])
+    mass = result.summary["sled_mass_kg"]
+    g = 9.81
+    # The arc spans 36.95-42.85 m (5.9 m centred on the kink); the runners span 1.8 m.
+    on_arc = (c["s_m"] > 38.3) & (c["s_m"] < 41.5)
+    expected = mass * (g * np.cos(theta) - c["speed_m_s"] ** 2 / 476.0)
+    assert on_arc.sum() > 50
+    assert np.all(load > 0.5 * mass * g)
+    np.testing.assert_allclose(load[on_arc], expected[on_arc], rtol=0.02)

@@ -254,7 +254,7 @@ def _pieces(segments: tuple[Segment, ...], arcs: tuple[KinkArc, ...]) -> tuple[_
     for i, (_, r1, theta) in enumerate(runs):
         arc = arcs[i] if i < len(arcs) else None
         straight_end = r1 - (arc.half_length_m if arc else 0.0)
-        if straight_end > s:
+        if straight_end > s + S_TOLERANCE_M:  # no sliver between abutting arcs
             pieces.append(_Piece(s, straight_end, theta, 0.0))
         s = straight_end
         if arc and arc.half_length_m > 0.0:
@@ -355,6 +355,18 @@ class Track:
     def effective_slope_deg(self) -> float:
         """Slope of the straight line from start to end, ``asin(drop / length)`` [deg]."""
         return math.degrees(math.asin(self.drop_m / self.length_m))
+
+    @property
+    def profile_pieces(self) -> tuple[tuple[float, float, float, float], ...]:
+        """Straight runs and arcs in order of s.
+
+        Returns
+        -------
+        tuple of (s_start, s_end, theta_start, curvature)
+            Range [m], slope at the start [rad], curvature ``dtheta/ds`` [1/m] (0 on a
+            straight run, > 0 on a crest, < 0 on a sag).
+        """
+        return tuple((p.s0, p.s1, p.theta0, p.curvature) for p in self._pieces)
 
     # -- profile -----------------------------------------------------------------------
     @staticmethod

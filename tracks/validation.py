@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from tracks.geometry import DEFAULT_ARC_PIECE_M, add_track_to_spec
+from tracks.geometry import DEFAULT_ARC_PIECE_M, CrestContactCorrection, add_track_to_spec
 from tracks.track import Track
 
 #: Time step of the checks [s] (the simulator's step).
@@ -23,6 +23,9 @@ BOX_MASS_KG = 100.0
 #: Runner capsule of the thesis' runners: cross-sectional radius 4.75 mm (p. 116).
 RUNNER_RADIUS_M = 0.00475
 RUNNER_HALF_LENGTH_M = 0.15
+#: Runner capsule half-length of the sled-like test body: the simulator's runners
+#: (models/mjcf/sled_2man.xml) [m].
+SLED_RUNNER_HALF_LENGTH_M = 0.05
 #: Half the distance between front and rear runners of the sled-like test body [m].
 SLED_HALF_WHEELBASE_M = 0.8
 
@@ -124,7 +127,7 @@ def build_model(track: Track, body: str = "box", *, arc_piece_m: float = DEFAULT
                 test.add_geom(
                     name=f"test_runner_{end}_{side}",
                     type=mujoco.mjtGeom.mjGEOM_CAPSULE,
-                    size=[RUNNER_RADIUS_M, RUNNER_HALF_LENGTH_M, 0],
+                    size=[RUNNER_RADIUS_M, SLED_RUNNER_HALF_LENGTH_M, 0],
                     pos=[x, y, 0],
                     quat=[math.sqrt(0.5), 0, math.sqrt(0.5), 0],
                     mass=0.25 * BOX_MASS_KG,
@@ -219,8 +222,12 @@ def slide(
     bid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "test_body")
     f6 = np.zeros(6)
     rows = []
+    crest = CrestContactCorrection(model)
     for _ in range(round(duration_s / model.opt.timestep)):
-        mujoco.mj_step(model, data)
+        mujoco.mj_step1(model, data)
+        if crest.active:
+            crest.apply(model, data)
+        mujoco.mj_step2(model, data)
         _check_warnings(data)
         total = 0.0
         for i in range(data.ncon):
@@ -255,7 +262,7 @@ def kink_crossing(
     settle_s: float = 0.1,
     arc_piece_m: float = DEFAULT_ARC_PIECE_M,
 ) -> dict:
-    """Slide the test box over the whole track and measure the normal-load deviations.
+    """Slide the sled-like test body over the whole track; measure the normal-load deviations.
 
     Parameters
     ----------
@@ -280,7 +287,9 @@ def kink_crossing(
     model, data = build_model(track, "sled", arc_piece_m=arc_piece_m)
     place(model, data, track, start_s_m, speed=speed_m_s, body="sled")
     duration = (track.length_m - start_s_m) / speed_m_s + 0.1
-    rec = slide(model, data, track, duration, body="sled")
+    # Stop while the front runners are still on the track.
+    reach = SLED_HALF_WHEELBASE_M + SLED_RUNNER_HALF_LENGTH_M + 0.1
+    rec = slide(model, data, track, duration, body="sled", stop_before_end_m=reach)
     keep = rec.t > settle_s
     static_dev = np.abs(rec.normal_force / rec.expected_static - 1.0)[keep]
     dynamic_dev = (np.abs(rec.normal_force - rec.expected_dynamic) / rec.expected_static)[keep]
