@@ -46,3 +46,20 @@ def test_save_figure_writes_png(tmp_path):
     save_figure(fig, tmp_path / "f.png")
     plt.close(fig)
     assert (tmp_path / "f.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_atomic_directory_replaces_only_when_complete(tmp_path):
+    from sled.fileio import atomic_directory
+
+    report = tmp_path / "report"
+    with atomic_directory(report) as tmp:
+        (tmp / "a.md").write_text("first")
+    with pytest.raises(RuntimeError), atomic_directory(report) as tmp:
+        (tmp / "a.md").write_text("half")
+        raise RuntimeError("plot failed")
+    assert (report / "a.md").read_text() == "first"
+    with atomic_directory(report) as tmp:
+        (tmp / "b.md").write_text("second")
+    assert sorted(p.name for p in report.iterdir()) == ["b.md"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["report"]
+    assert stat.S_IMODE(report.stat().st_mode) & 0o055  # not mkdtemp's 0700
