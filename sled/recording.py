@@ -37,17 +37,18 @@ time span only.
 
 from __future__ import annotations
 
+import contextlib
 import math
 import os
 import subprocess
 import sys
-import uuid
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
+from sled.fileio import atomic_path
 from sled.results import RUNNERS, RunResult
 
 #: The one timeline of a recording: simulated time [s].
@@ -686,42 +687,35 @@ def record_run(
     )
 
     rec = rr.RecordingStream(APP_ID, send_properties=True)
-    tmp = None
-    sinks = []
-    if path is not None:
-        path = Path(path)
-        if not path.parent.is_dir():
-            raise FileNotFoundError(f"{path}: the folder {path.parent} does not exist")
-        # Written next to the target and renamed when complete: never half-written.
-        tmp = path.parent / f".{path.name}.{uuid.uuid4().hex[:8]}.tmp"
-        sinks.append(rr.FileSink(str(tmp)))
-    if spawn:
-        sinks.append(rr.GrpcSink(spawn_viewer()))
-    n_parts = 6
-    try:
-        rec.set_sinks(*sinks, default_blueprint=blueprint)
-        _log_scene(rec, result)
-        _tick(progress, 1, n_parts)
-        index = rr.TimeColumn(TIMELINE, duration=time_s[rows])
-        _log_sled(rec, result, rows, index)
-        _tick(progress, 2, n_parts)
-        notes = _log_arrows(rec, result, arrow_rows)
-        _tick(progress, 3, n_parts)
-        _log_series(rec, result, rows, index)
-        _tick(progress, 4, n_parts)
-        if radar is not None:
-            notes += _log_radar(rec, result, radar, radar_align)
-        _tick(progress, 5, n_parts)
-        _log_text(rec, result, notes)
-        _tick(progress, 6, n_parts)
-        rec.disconnect()
-        if tmp is not None:
-            os.replace(tmp, path)
-            tmp = None
-    finally:
-        if tmp is not None:
-            rec.disconnect()
-            tmp.unlink(missing_ok=True)
+    with contextlib.ExitStack() as stack:
+        sinks = []
+        if path is not None:
+            path = Path(path)
+            if not path.parent.is_dir():
+                raise FileNotFoundError(f"{path}: the folder {path.parent} does not exist")
+            # Written next to the target and renamed when complete: never half-written.
+            sinks.append(rr.FileSink(str(stack.enter_context(atomic_path(path)))))
+        if spawn:
+            sinks.append(rr.GrpcSink(spawn_viewer()))
+        n_parts = 6
+        try:
+            rec.set_sinks(*sinks, default_blueprint=blueprint)
+            _log_scene(rec, result)
+            _tick(progress, 1, n_parts)
+            index = rr.TimeColumn(TIMELINE, duration=time_s[rows])
+            _log_sled(rec, result, rows, index)
+            _tick(progress, 2, n_parts)
+            notes = _log_arrows(rec, result, arrow_rows)
+            _tick(progress, 3, n_parts)
+            _log_series(rec, result, rows, index)
+            _tick(progress, 4, n_parts)
+            if radar is not None:
+                notes += _log_radar(rec, result, radar, radar_align)
+            _tick(progress, 5, n_parts)
+            _log_text(rec, result, notes)
+            _tick(progress, 6, n_parts)
+        finally:
+            rec.disconnect()  # flushes the file and writes its footer before the rename
 
 
 def _tick(progress, n_done: int, n_total: int) -> None:
