@@ -199,18 +199,49 @@ def melt_profile(a, b, c, qll, u_end, n_uniform, ratio, first_step):
     span = max(u_end - u0, 0.0)
     du_max = max(span / n_uniform, 1e-300)
     du0 = min(first_step * qll / big_a, du_max)
-    n_graded = 0
-    if du0 < du_max:
-        n_graded = math.ceil(math.log(du_max / du0) / math.log(ratio))
-    n_max = n_graded + n_uniform + 3
+    n_max = _n_steps(du0, du_max, n_uniform, ratio)
     u = np.empty(n_max)
     h = np.empty(n_max)
     slope = np.empty(n_max)
-    u[0] = u0
-    h[0] = qll
-    slope[0] = max(2.0 * u0 * slack + 2.0 * c, 0.0)
+    n, _ = _march(
+        u, h, slope, u0, qll, max(2.0 * u0 * slack + 2.0 * c, 0.0), u_end,
+        a, b, c, qll, du0, du_max, ratio, False,
+    )  # fmt: skip
+    return u[:n], h[:n], slope[:n], u0, lam
+
+
+@njit(cache=True, error_model="numpy")
+def _n_steps(du0, du_max, n_uniform, ratio):
+    """Capacity of a graded grid: steps from du0 growing by ``ratio`` to du_max, then uniform."""
+    n_graded = 0
+    if du0 < du_max:
+        n_graded = math.ceil(math.log(du_max / du0) / math.log(ratio))
+    return n_graded + n_uniform + 3
+
+
+@njit(cache=True, error_model="numpy")
+def _march(u, h, slope, u_start, h_start, slope_start, u_end, a, b, c, qll, du0, du_max, ratio,
+           stop_at_floor):  # fmt: skip
+    """Integrate dh/du = 2u (a/h - b) + 2c from (u_start, h_start) to u_end into u, h, slope.
+
+    Implicit Euler with Richardson extrapolation on the graded grid du0, du0 ratio, ...,
+    du_max. The floor h >= qll is applied after each step, or, with ``stop_at_floor``,
+    the march stops where h reaches qll (located by linear interpolation in the step).
+
+    Returns
+    -------
+    n : int
+        Number of nodes filled (with ``stop_at_floor``, the last one is (u_hit, qll)).
+    u_hit : float
+        Where h reached qll [m^1/2] (``stop_at_floor``), else inf.
+    """
+    u[0] = u_start
+    h[0] = h_start
+    slope[0] = slope_start
     n = 1
     du = du0
+    u_hit = math.inf
+    n_max = u.shape[0]
     while u[n - 1] < u_end and n < n_max:
         um = u[n - 1]
         hm = h[n - 1]
@@ -218,13 +249,63 @@ def melt_profile(a, b, c, qll, u_end, n_uniform, ratio, first_step):
         full = _implicit_euler(hm, u1, du, a, b, c)
         half = _implicit_euler(hm, um + 0.5 * du, 0.5 * du, a, b, c)
         half = _implicit_euler(half, u1, 0.5 * du, a, b, c)
-        h1 = max(2.0 * half - full, qll)
+        raw = 2.0 * half - full
+        if stop_at_floor and raw <= qll:
+            u_hit = um + du * (hm - qll) / (hm - raw)
+            u[n] = u_hit
+            h[n] = qll
+            slope[n] = 2.0 * u_hit * (a / qll - b) + 2.0 * c
+            n += 1
+            break
+        h1 = max(raw, qll)
         u[n] = u1
         h[n] = h1
         slope[n] = 2.0 * u1 * (a / h1 - b) + 2.0 * c
         n += 1
         du = min(du * ratio, du_max)
-    return u[:n], h[:n], slope[:n], u0, lam
+    return n, u_hit
+
+
+@njit(cache=True, error_model="numpy")
+def strip_profile(a, b, c, qll, h_start, u_end, n_uniform, ratio, first_step, u, h, slope):
+    """Melt layer of a strip that enters the contact with h = ``h_start`` > qll (3.1b groove).
+
+    Same ODE and grid rules as :func:`melt_profile`, from u = 0 (the rear runner's
+    leading edge, where the strip's conduction clock starts as in the listing), written
+    into the preallocated ``u, h, slope``. If h comes down to qll (cold ice, c < 0) at
+    u_hit, the march stops: from there on the strip follows the universal H (same state
+    (u, qll) and same ODE, pinned until u0), which :func:`_strip_shear_integral` uses.
+
+    Returns
+    -------
+    n : int
+        Nodes filled.
+    u_hit : float
+        Where h reached qll [m^1/2], or inf.
+    """
+    du0, du_max = _strip_steps(a, c, qll, u_end, n_uniform, first_step)
+    return _march(u, h, slope, 0.0, h_start, 2.0 * c, u_end, a, b, c, qll, du0, du_max, ratio,
+                  True)  # fmt: skip
+
+
+@njit(cache=True, error_model="numpy")
+def _strip_steps(a, c, qll, u_end, n_uniform, first_step):
+    """First and largest step of :func:`strip_profile`'s grid [m^1/2].
+
+    The first step resolves both the similarity transition (scale qll/A) and, for
+    c < 0, the initial linear fall h0 + 2cu, which reaches qll within u ~ qll/(2|c|)
+    from a start near the floor.
+    """
+    big_a = c + math.sqrt(c * c + 2.0 * a)
+    du_max = max(u_end / n_uniform, 1e-300)
+    return min(first_step * qll / max(big_a, -2.0 * c), du_max), du_max
+
+
+@njit(cache=True, error_model="numpy")
+def _strip_capacity(a, c, qll, u_end, n_uniform, ratio, first_step):
+    """Array length :func:`strip_profile` needs."""
+    du0, du_max = _strip_steps(a, c, qll, u_end, n_uniform, first_step)
+    return _n_steps(du0, du_max, n_uniform, ratio)
 
 
 @njit(cache=True, error_model="numpy")
@@ -238,7 +319,16 @@ def _shear_integral(tau, u, h, slope, u0, lam, a, b, c, qll):
     uq = math.sqrt(tau)
     if uq <= u0:
         return tau / qll
-    # Binary search for the interval u[k] <= uq < u[k+1]; beyond the end, extrapolate.
+    hh = _hermite(uq, u, h, slope)
+    return (hh - qll + b * tau - 2.0 * c * uq - lam) / a
+
+
+@njit(cache=True, error_model="numpy")
+def _hermite(uq, u, h, slope):
+    """h at ``uq`` by cubic Hermite interpolation of the nodes (u, h, slope) [m].
+
+    Binary search for the interval u[k] <= uq < u[k+1]; beyond the end, extrapolate.
+    """
     lo = 0
     hi = u.shape[0] - 1
     if uq >= u[hi]:
@@ -255,49 +345,130 @@ def _shear_integral(tau, u, h, slope, u0, lam, a, b, c, qll):
     t = (uq - u[k]) / du
     t2 = t * t
     t3 = t2 * t
-    hh = (
+    return (
         (2.0 * t3 - 3.0 * t2 + 1.0) * h[k]
         + (t3 - 2.0 * t2 + t) * du * slope[k]
         + (-2.0 * t3 + 3.0 * t2) * h[k + 1]
         + (t3 - t2) * du * slope[k + 1]
     )
-    return (hh - qll + b * tau - 2.0 * c * uq - lam) / a
 
 
 @njit(cache=True, error_model="numpy")
-def _contact_point(s, length, rocker, cross_radius):
+def melt_thickness(tau, u, h, slope, u0, qll):
+    """Universal melt layer H(tau) [m]: qll while pinned (u <= u0), else Hermite."""
+    uq = math.sqrt(tau)
+    if uq <= u0:
+        return qll
+    return _hermite(uq, u, h, slope)
+
+
+@njit(cache=True, error_model="numpy")
+def _strip_shear_integral(tau, i, su, sh, ss, sn, s_hit, h_start, u, h, slope, u0, lam, a, b, c,
+                          qll):  # fmt: skip
+    """G_i(tau) = int_0^tau dtau' / h_i [-] of inner strip i of a 3.1b rear runner.
+
+    Strip i starts at h_start[i] at tau = 0. Where h_start[i] is qll it is the universal
+    G. Else, up to u_hit (where the strip's layer comes down to qll, if it does) the ODE
+    identity gives G_i = (h_i - h_start + b tau - 2 c sqrt(tau)) / a with no floor term;
+    after u_hit the strip follows the universal profile, so G_i(u) = G_i(u_hit) + G(u)
+    - G(u_hit).
+    """
+    if h_start[i] <= qll:
+        return _shear_integral(tau, u, h, slope, u0, lam, a, b, c, qll)
+    uq = math.sqrt(tau)
+    n = sn[i]
+    hit = s_hit[i]
+    if uq <= hit:
+        hh = _hermite(uq, su[i, :n], sh[i, :n], ss[i, :n])
+        return (hh - h_start[i] + b * tau - 2.0 * c * uq) / a
+    g_hit = (qll - h_start[i] + b * hit * hit - 2.0 * c * hit) / a
+    return (
+        g_hit
+        + _shear_integral(tau, u, h, slope, u0, lam, a, b, c, qll)
+        - _shear_integral(hit * hit, u, h, slope, u0, lam, a, b, c, qll)
+    )
+
+
+@njit(cache=True, error_model="numpy")
+def _contact_point(s, length, rocker, cross_radius, entry_depth):
     """Penetration d, its slope dd/ds and the contact half width y_e at distance s.
 
-    d(s) = sqrt(R^2 - (l - s)^2) - sqrt(R^2 - l^2) (listing D.2, p. 203, with s = l/2 - z),
-    written without cancellation; y_e = sqrt(2 rc d - d^2) (eq. 4.5).
+    d(s) = d_entry + sqrt(R^2 - (l - s)^2) - sqrt(R^2 - l^2) (listing D.2, p. 203, with
+    s = l/2 - z; d_entry = 0 on flat ice, the groove's d_max for the 3.1b rear runner,
+    p. 205), written without cancellation; y_e = sqrt(2 rc d - d^2) (eq. 4.5).
     """
     p = length - s
     q = math.sqrt(rocker * rocker - p * p)
-    d = s * (length + p) / (q + math.sqrt(rocker * rocker - length * length))
+    d = entry_depth + s * (length + p) / (q + math.sqrt(rocker * rocker - length * length))
     dd = p / q
     ye = math.sqrt(d * (2.0 * cross_radius - d))
     return d, dd, ye
 
 
 @njit(cache=True, error_model="numpy")
-def _phi(s, own_arc, xt, wt, u, h, slope, u0, lam, a, b, c, qll, length, rocker, rc):
+def _coefficients(v, t_i, t_b, t_m, superheat, ice_thickness):
+    """a [m], b [-], c [m^1/2] of the melt-layer ODE (module docstring; eq. 4.29)."""
+    rho_w = ice.RHO_WATER
+    l_f = ice.L_FUSION
+    visc = ice.VISCOSITY_WATER
+    a = visc * v / (rho_w * l_f)
+    b = ice.K_ICE * (t_i - t_b) / (ice_thickness * v * l_f * rho_w)
+    c = (
+        superheat * math.sqrt(ice.RHO_STEEL * ice.C_STEEL * ice.K_STEEL)
+        - (t_m - t_i) * math.sqrt(ice.K_ICE * ice.RHO_ICE * ice.C_ICE)
+    ) / (rho_w * l_f * math.sqrt(v * math.pi))
+    return a, b, c
+
+
+@njit(cache=True, error_model="numpy")
+def _phi(s, own_arc, xt, wt, prof, inner, length, rocker, rc, entry_depth):
     """Phi(s) = int_0^{y_e(s)} G(s - s0(y)) [rc/(rc - d(s0)) if own_arc] dy [m].
 
-    With y = y_e(s0) and s0 = s sin^2(theta): dy = y_e'(s0) 2 s sin(theta) cos(theta) dtheta.
+    Strips beyond the entry half width: y = y_e(s0), s0 = s sin^2(theta), dy = y_e'(s0)
+    2 s sin(theta) cos(theta) dtheta. Strips within it (3.1b: the groove, all in contact
+    from s = 0): the quadrature ``inner`` = (y, weight, G_i data), sum of weight G_i(s).
     """
+    u, h, slope, u0, lam, a, b, c, qll = prof
+    y_in, w_in, h_start, su, sh, ss, sn, s_hit = inner
     total = 0.0
+    for i in range(y_in.shape[0]):
+        g = _strip_shear_integral(s, i, su, sh, ss, sn, s_hit, h_start, u, h, slope, u0, lam,
+                                  a, b, c, qll)  # fmt: skip
+        f = w_in[i] * g
+        if own_arc:
+            f *= rc / math.sqrt(rc * rc - y_in[i] * y_in[i])
+        total += f
     for i in range(xt.shape[0]):
-        sn = math.sin(xt[i])
+        sn_ = math.sin(xt[i])
         cs = math.cos(xt[i])
-        s0 = s * sn * sn
-        d, dd, ye = _contact_point(s0, length, rocker, rc)
+        s0 = s * sn_ * sn_
+        d, dd, ye = _contact_point(s0, length, rocker, rc, entry_depth)
         dye = (rc - d) * dd / ye  # y_e'(s0)
         g = _shear_integral(s * cs * cs, u, h, slope, u0, lam, a, b, c, qll)
-        f = g * dye * 2.0 * s * sn * cs
+        f = g * dye * 2.0 * s * sn_ * cs
         if own_arc:
             f *= rc / (rc - d)
         total += wt[i] * f
     return total
+
+
+@njit(cache=True, error_model="numpy")
+def _inner_strips(y_in, w_in, h_start, a, b, c, qll, u_end, n_uniform, ratio, first_step):
+    """The inner strips' melt-layer profiles (:func:`strip_profile`), packed for :func:`_phi`."""
+    m = y_in.shape[0]
+    cap = _strip_capacity(a, c, qll, u_end, n_uniform, ratio, first_step)
+    su = np.zeros((m, cap))
+    sh = np.zeros((m, cap))
+    ss = np.zeros((m, cap))
+    sn = np.zeros(m, dtype=np.int64)
+    s_hit = np.full(m, math.inf)
+    for i in range(m):
+        if h_start[i] > qll:
+            n, hit = strip_profile(a, b, c, qll, h_start[i], u_end, n_uniform, ratio,
+                                   first_step, su[i], sh[i], ss[i])  # fmt: skip
+            sn[i] = n
+            s_hit[i] = hit
+    return y_in, w_in, h_start, su, sh, ss, sn, s_hit
 
 
 @njit(cache=True, error_model="numpy")
@@ -323,6 +494,10 @@ def runner_shear_kernel(
     n_uniform,
     ratio,
     first_step,
+    entry_depth,
+    y_in,
+    w_in,
+    h_start,
 ):
     """Couette shear force of one runner in the continuum limit of listing D.2 [N].
 
@@ -335,7 +510,7 @@ def runner_shear_kernel(
     qll : float
         Quasi-liquid layer thickness [m] (eq. 4.22).
     length : float
-        Contact length l [m] (eq. 4.4).
+        Contact length l [m] (eq. 4.4; l_sr of eq. 4.12 for the 3.1b rear runner).
     rocker, cross_radius : float
         Rocker R and cross-sectional radius rc [m].
     superheat : float
@@ -354,6 +529,11 @@ def runner_shear_kernel(
         ODE steps at the largest step size.
     ratio, first_step : float
         ODE grid grading (see :class:`Resolution`).
+    entry_depth : float
+        Penetration at the leading edge [m] (0; the groove's d_max for the 3.1b rear).
+    y_in, w_in, h_start : ndarray
+        Strips within the entry half width (3.1b groove; empty on flat ice): lateral
+        position [m], quadrature weight [m] and melt layer at the leading edge [m].
 
     Returns
     -------
@@ -364,41 +544,71 @@ def runner_shear_kernel(
     -----
     Poirier (2011), eqs. 4.21 and 4.29, pp. 87-91; listing D.2, pp. 202-207.
     """
-    rho_w = ice.RHO_WATER
-    l_f = ice.L_FUSION
     visc = ice.VISCOSITY_WATER
-    a = visc * v / (rho_w * l_f)
-    b = ice.K_ICE * (t_i - t_b) / (ice_thickness * v * l_f * rho_w)
-    c = (
-        superheat * math.sqrt(ice.RHO_STEEL * ice.C_STEEL * ice.K_STEEL)
-        - (t_m - t_i) * math.sqrt(ice.K_ICE * ice.RHO_ICE * ice.C_ICE)
-    ) / (rho_w * l_f * math.sqrt(v * math.pi))
-    u, h, slope, u0, lam = melt_profile(
-        a, b, c, qll, math.sqrt(length), n_uniform, ratio, first_step
-    )
+    a, b, c = _coefficients(v, t_i, t_b, t_m, superheat, ice_thickness)
+    u_end = math.sqrt(length)
+    u, h, slope, u0, lam = melt_profile(a, b, c, qll, u_end, n_uniform, ratio, first_step)
+    prof = (u, h, slope, u0, lam, a, b, c, qll)
+    inner = _inner_strips(y_in, w_in, h_start, a, b, c, qll, u_end, n_uniform, ratio,
+                          first_step)  # fmt: skip
     rc = cross_radius
-    phi_l = _phi(length, own_arc, xt, wt, u, h, slope, u0, lam, a, b, c, qll, length, rocker, rc)
+    d0 = entry_depth
+    phi_l = _phi(length, own_arc, xt, wt, prof, inner, length, rocker, rc, d0)
     if own_arc:
         total = phi_l
     else:
         # Anomaly (b): weight w_e(s) = rc / (rc - d(s)) of the outermost strip at each s.
-        # int_0^l w_e dPhi = w_e(l) Phi(l) - int_0^l w_e'(s) Phi(s) ds.
-        d_l, _, _ = _contact_point(length, length, rocker, rc)
+        # int_0^l w_e dPhi = w_e(l) Phi(l) - int_0^l w_e'(s) Phi(s) ds (Phi(0) = 0).
+        d_l, _, _ = _contact_point(length, length, rocker, rc, d0)
         total = rc / (rc - d_l) * phi_l
         for i in range(xs.shape[0]):
             s = xs[i] * length
-            d, dd, _ = _contact_point(s, length, rocker, rc)
+            d, dd, _ = _contact_point(s, length, rocker, rc, d0)
             dw = rc * dd / ((rc - d) * (rc - d))
-            total -= (
-                ws[i]
-                * length
-                * dw
-                * _phi(s, False, xts, wts, u, h, slope, u0, lam, a, b, c, qll, length, rocker, rc)
-            )
+            total -= ws[i] * length * dw * _phi(s, False, xts, wts, prof, inner, length, rocker,
+                                                rc, d0)  # fmt: skip
     shear = visc * v * total
     if full_width:
         shear *= 2.0
     return shear
+
+
+@njit(cache=True, error_model="numpy")
+def groove_exit(v, t_i, t_b, t_m, qll, length, rocker, cross_radius, superheat, ice_thickness,
+                xt, wt, n_uniform, ratio, first_step):  # fmt: skip
+    """The front runner's melt layer at its tail end, at quadrature nodes across its groove.
+
+    Nodes: the strips entering the front contact at s0 = l sin^2(theta) (Gauss in theta,
+    the same substitution as :func:`_phi`), at y = y_e(s0), in contact for tau = l - s0.
+
+    Returns
+    -------
+    y, weight : ndarray
+        Lateral position [m] and quadrature weight y_e'(s0) ds0 [m] (sum = y_max).
+    tau : ndarray
+        Distance in contact, l - s0 [m] (contact time x v).
+    h_exit : ndarray
+        H(tau), the melt layer at the tail end [m] (fig. D.1).
+    """
+    a, b, c = _coefficients(v, t_i, t_b, t_m, superheat, ice_thickness)
+    u, h, slope, u0, _ = melt_profile(a, b, c, qll, math.sqrt(length), n_uniform, ratio,
+                                      first_step)  # fmt: skip
+    m = xt.shape[0]
+    y = np.empty(m)
+    w = np.empty(m)
+    tau = np.empty(m)
+    h_exit = np.empty(m)
+    rc = cross_radius
+    for i in range(m):
+        sn = math.sin(xt[i])
+        cs = math.cos(xt[i])
+        s0 = length * sn * sn
+        d, dd, ye = _contact_point(s0, length, rocker, rc, 0.0)
+        y[i] = ye
+        w[i] = wt[i] * (rc - d) * dd / ye * 2.0 * length * sn * cs
+        tau[i] = length * cs * cs
+        h_exit[i] = melt_thickness(tau[i], u, h, slope, u0, qll)
+    return y, w, tau, h_exit
 
 
 class _Nodes:
@@ -412,6 +622,7 @@ class _Nodes:
 
 
 _DEFAULT_NODES = _Nodes(DEFAULT_RESOLUTION)
+_EMPTY = np.empty(0)
 
 
 def _nodes(res: Resolution) -> _Nodes:
@@ -442,9 +653,12 @@ def shear_force_n(problem, corrections: frozenset[str], resolution: Resolution |
     module docstring for the method.
     """
     nodes = _nodes(resolution or DEFAULT_RESOLUTION)
+    return runner_shear_kernel(*_kernel_args(problem, corrections, nodes), _EMPTY, _EMPTY, _EMPTY)
+
+
+def _kernel_args(p, corrections, nodes):
     res = nodes.resolution
-    p = problem
-    return runner_shear_kernel(
+    return (
         p.speed_m_s,
         p.ice_temp_c,
         p.base_temp_c,
@@ -466,4 +680,52 @@ def shear_force_n(problem, corrections: frozenset[str], resolution: Resolution |
         res.n_uniform,
         res.ratio,
         res.first_step,
+        p.entry_penetration_m,
     )
+
+
+def groove_shear_force_n(front, rear, corrections, gap_time_s, resolution=None):
+    """Shear force of the front and of the rear runner of a 3.1b sled [N], and the groove.
+
+    Parameters
+    ----------
+    front, rear : friction.fast.ShearProblem
+        The front runner on flat ice and the rear runner in its groove
+        (:func:`friction.fast.groove_problem`).
+    corrections : frozenset of str
+        Names from :data:`friction.fast.CORRECTIONS`.
+    gap_time_s : float
+        Axle spacing / speed [s], the refreeze time.
+    resolution : Resolution, optional
+        Numerical resolution (default :data:`DEFAULT_RESOLUTION`); its ``n_theta`` is
+        also the number of nodes across the groove.
+
+    Returns
+    -------
+    tuple
+        (front shear [N], rear shear [N], :class:`friction.fast.GrooveMelt` at the nodes).
+
+    Notes
+    -----
+    The front runner as :func:`shear_force_n`. Its exit layer H(l - s0) at the nodes of
+    :func:`groove_exit` is refrozen (:func:`friction.fast.refrozen_thickness_m`) and
+    floored at qll; the rear runner's strips within y_max start from it at s = 0
+    (:func:`strip_profile`), those beyond enter from qll at s0(y) on the contact edge
+    d = d_max + ... (p. 205). docs/fast31b.md.
+    """
+    from friction.fast import groove_melt
+
+    nodes = _nodes(resolution or DEFAULT_RESOLUTION)
+    res = nodes.resolution
+    f = front
+    shear_front = runner_shear_kernel(*_kernel_args(f, corrections, nodes), _EMPTY, _EMPTY, _EMPTY)
+    y, w, tau, h_exit = groove_exit(
+        f.speed_m_s, f.ice_temp_c, f.base_temp_c, f.melt_temp_c, f.qll_m, f.contact_length_m,
+        f.rocker_m, f.cross_radius_m, f.runner_superheat_c, f.ice_thickness_m,
+        nodes.xt, nodes.wt, res.n_uniform, res.ratio, res.first_step,
+    )  # fmt: skip
+    melt = groove_melt(y, w, tau / f.speed_m_s, h_exit, gap_time_s, f)
+    shear_rear = runner_shear_kernel(
+        *_kernel_args(rear, corrections, nodes), melt.y_m, melt.weight_m, melt.rear_initial_m
+    )
+    return float(shear_front), float(shear_rear), melt

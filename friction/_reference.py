@@ -78,6 +78,8 @@ def runner_kernel(
     squeeze_floor,
     squeeze,
     h_center,
+    entry_depth,
+    h_initial,
 ):
     """Couette shear force of one runner, as listing D.2 computes it (numba).
 
@@ -110,6 +112,13 @@ def runner_kernel(
     h_center : ndarray
         Output, length >= floor(l/dz): h [m] of strip 0 (y = 0) after each z step k
         (index k - 1), for fig. 4.17; entries not reached are left untouched.
+    entry_depth : float
+        Penetration at the leading edge [m]: 0 on flat ice; the front runner's d_max for
+        the rear runner of F.A.S.T. 3.1b (the commented ``d = dmax + ...`` line, p. 205).
+    h_initial : ndarray
+        Initial h [m] of the first strips (strip j gets ``h_initial[j]``, the others
+        qll): empty on flat ice; the front runner's exit melt layer after refreeze for
+        the rear runner of 3.1b (the listing keeps ``h`` between the two loops, p. 205).
 
     Returns
     -------
@@ -127,6 +136,9 @@ def runner_kernel(
         Largest number of strips in contact (track half width = n dy).
     narrow_steps : int
         Number of z steps with no strip in contact (anomaly d).
+    contact_distance : ndarray
+        z0[j] - z at the tail end for every strip that was in contact [m]: the distance
+        (time x v) over which its conduction clock ran.
     """
     rho_w = ice.RHO_WATER
     l_f = ice.L_FUSION
@@ -134,9 +146,11 @@ def runner_kernel(
     pi = 2.0 * math.acos(0.0)
     r = cross_radius
     zsteps = math.floor(length / dz)
-    # Widest strip: y <= sqrt(2 rc d) with d <= R - sqrt(R^2 - l^2) (= d_max).
-    ny = math.floor(math.sqrt(2.0 * r * (rocker - math.sqrt(rocker**2 - length**2))) / dy) + 2
+    # Widest strip: y <= sqrt(2 rc d) with d <= d_entry + R - sqrt(R^2 - l^2) (= d_max).
+    d_widest = entry_depth + rocker - math.sqrt(rocker**2 - length**2)
+    ny = max(math.floor(math.sqrt(2.0 * r * d_widest) / dy) + 2, h_initial.shape[0])
     h = np.full(ny, qll)
+    h[: h_initial.shape[0]] = h_initial
     z0 = np.zeros(ny)
     # Constant factors of eq. 4.29 as the listing writes them, per dz step.
     melt = dz * visc * v / (rho_w * l_f)  # / h[j]
@@ -169,7 +183,7 @@ def runner_kernel(
     for k in range(1, zsteps):
         z -= dz
         w = length / 2.0 + z
-        d = math.sqrt(rocker * rocker - w * w) - sl
+        d = entry_depth + (math.sqrt(rocker * rocker - w * w) - sl)
         y = math.sqrt(2.0 * r * d - d * d)
         ysteps = math.floor(y / dy)
         # First y-loop, split in two so that numba vectorises the update: the listing's
@@ -221,6 +235,7 @@ def runner_kernel(
         hlast_min,
         n_strips_max,
         narrow_steps,
+        z0[:n_strips_max] - z,
     )
 
 
@@ -252,6 +267,9 @@ class ReferenceRun:
         z steps where the contact was narrower than dy (anomaly d: jlast = -1).
     dz_m, dy_m : float
         Grid steps [m].
+    contact_distance_m : ndarray
+        For each strip of ``h_tail_m``: z0 - z at the tail end [m], the distance over
+        which its conduction clock ran (its contact time times v).
     """
 
     shear_force_n: float
@@ -265,6 +283,7 @@ class ReferenceRun:
     narrow_steps: int
     dz_m: float
     dy_m: float
+    contact_distance_m: np.ndarray
 
 
 def solve_runner(
@@ -274,6 +293,7 @@ def solve_runner(
     dz: float = DZ_M,
     dy: float = DY_M,
     squeeze: bool = True,
+    initial_melt_m: np.ndarray | None = None,
 ) -> ReferenceRun:
     """Run the listing port for one runner and return the shear force with diagnostics.
 
@@ -287,10 +307,14 @@ def solve_runner(
         Grid steps along and across the contact [m]; default the thesis grid.
     squeeze : bool
         Include the squeeze flow (default); off only for the component study of p. 96.
+    initial_melt_m : ndarray, optional
+        Initial h [m] of strips 0, 1, ... (the others start at qll): the rear runner of
+        F.A.S.T. 3.1b (:func:`solve_groove`). Default: every strip at qll.
 
     Notes
     -----
-    Poirier (2011), eqs. 4.21-4.41, pp. 87-96; listing D.2, pp. 202-208.
+    Poirier (2011), eqs. 4.21-4.41, pp. 87-96; listing D.2, pp. 202-208. The contact
+    starts at ``problem.entry_penetration_m`` (0 on flat ice, eq. 4.12 for 3.1b).
     """
     from friction.fast import check_corrections
 
@@ -300,7 +324,8 @@ def solve_runner(
     p = problem
     zsteps = math.floor(p.contact_length_m / dz)
     h_center = np.full(max(zsteps - 1, 0), np.nan)
-    shear_listing, shear_own, h_tail, hlast_min, n_max, narrow = runner_kernel(
+    h_initial = np.empty(0) if initial_melt_m is None else np.asarray(initial_melt_m, float)
+    shear_listing, shear_own, h_tail, hlast_min, n_max, narrow, distance = runner_kernel(
         p.speed_m_s,
         p.ice_temp_c,
         p.base_temp_c,
@@ -320,6 +345,8 @@ def solve_runner(
         "squeeze_floor" in names,
         squeeze,
         h_center,
+        p.entry_penetration_m,
+        h_initial,
     )
     # The listing's one-off `shear_force = visc*v*sc*dz / h[0]` with sc = dy, h[0] = qll.
     initial = ice.VISCOSITY_WATER * p.speed_m_s * dy * dz / p.qll_m
@@ -345,6 +372,7 @@ def solve_runner(
         narrow_steps=int(narrow),
         dz_m=dz,
         dy_m=dy,
+        contact_distance_m=distance,
     )
 
 
@@ -356,3 +384,84 @@ def shear_force_n(problem: ShearProblem, corrections: frozenset[str]) -> float:
     Poirier (2011), eq. 4.21, p. 87; listing D.2, pp. 202-208.
     """
     return solve_runner(problem, corrections).shear_force_n
+
+
+@dataclass(frozen=True)
+class GrooveRun:
+    """F.A.S.T. 3.1b by the listing port: the front runner, the groove, the rear runner.
+
+    Attributes
+    ----------
+    front, rear : ReferenceRun
+        The two runners' runs (the rear one starts from ``melt.rear_initial_m``).
+    melt : friction.fast.GrooveMelt
+        The front runner's exit melt layer per strip, its refreeze and what is left.
+    """
+
+    front: ReferenceRun
+    rear: ReferenceRun
+    melt: object
+
+
+def solve_groove(
+    front: ShearProblem,
+    rear: ShearProblem,
+    corrections: frozenset[str] = frozenset(),
+    gap_time_s: float = 0.0,
+    *,
+    dz: float = DZ_M,
+    dy: float = DY_M,
+) -> GrooveRun:
+    """Run the listing port for a 3.1b sled: the rear runner in the front runner's groove.
+
+    Parameters
+    ----------
+    front : ShearProblem
+        The front runner on flat ice (:func:`friction.fast.shear_problem`).
+    rear : ShearProblem
+        The rear runner in the groove (:func:`friction.fast.groove_problem`).
+    corrections : frozenset of str
+        Names from :data:`friction.fast.CORRECTIONS` (both runners).
+    gap_time_s : float
+        Axle spacing / speed [s]: the refreeze time between the runners.
+    dz, dy : float
+        Grid steps [m]; default the thesis grid.
+
+    Notes
+    -----
+    Listing D.2, pp. 202-207, with its commented 3.1b lines: the front loop as for
+    3.2b; then, instead of ``h[j] = qll`` for every strip (p. 205), each strip keeps the
+    front runner's exit value less the refreeze of :func:`friction.fast.refrozen_thickness_m`
+    (the contact time of strip j is its z0[j] - z at the tail, over v), floored at qll;
+    the rear loop runs over l_sr with ``d = dmax + ...`` (p. 205), so every strip within
+    y_max enters at the leading edge (``jlast = 0``: z0 set there), the others as in 3.2b.
+    """
+    from friction.fast import groove_melt
+
+    f = solve_runner(front, corrections, dz=dz, dy=dy)
+    melt = groove_melt(
+        f.y_m,
+        np.full(f.y_m.shape, dy),
+        f.contact_distance_m / front.speed_m_s,
+        f.h_tail_m,
+        gap_time_s,
+        front,
+    )
+    r = solve_runner(rear, corrections, dz=dz, dy=dy, initial_melt_m=melt.rear_initial_m)
+    return GrooveRun(front=f, rear=r, melt=melt)
+
+
+def groove_shear_force_n(front, rear, corrections, gap_time_s):
+    """Shear force of the front and of the rear runner of a 3.1b sled [N], and the groove.
+
+    Returns
+    -------
+    tuple
+        (front shear [N], rear shear [N], :class:`friction.fast.GrooveMelt`).
+
+    Notes
+    -----
+    Poirier (2011), pp. 80-86; listing D.2, pp. 199-207 (see :func:`solve_groove`).
+    """
+    run = solve_groove(front, rear, corrections, gap_time_s)
+    return run.front.shear_force_n, run.rear.shear_force_n, run.melt

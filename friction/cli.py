@@ -1,7 +1,8 @@
-"""``sled friction ...``: the F.A.S.T. 3.2b friction coefficient from the command line.
+"""``sled friction ...``: the F.A.S.T. 3.2b / 3.1b friction coefficient from the command line.
 
 ``sled friction mu`` evaluates one sled (one front and one rear runner on parallel
-tracks, Poirier 2011, listing D.2) at one ice temperature and speed, or every row of a
+tracks, Poirier 2011, listing D.2; or, with ``--variant 3.1b``, the rear runner in the
+front runner's groove) at one ice temperature and speed, or every row of a
 CSV file in one process (``--from-csv``). Loads are given in kg per runner and turned
 into newtons with g as the listing computes it (elevation 0, p. 198); the cross radius
 is given in mm. ``sled friction sweep`` lives in :mod:`friction.sweep_cli`.
@@ -30,6 +31,7 @@ def register(subparsers) -> None:
         STANDARD_FRONT_MASS_KG,
         STANDARD_REAR_MASS_KG,
         STANDARD_ROCKER_M,
+        VARIANTS,
     )
 
     group = subparsers.add_parser(
@@ -50,6 +52,13 @@ def register(subparsers) -> None:
     mu.add_argument("--ice-temp", type=float, metavar="C", help="ice surface temperature [C]")
     mu.add_argument("--speed", type=float, metavar="M_S", help="sled speed [m/s]")
     mu.add_argument("--solver", choices=SOLVERS, default="fast", help="shear solver")
+    mu.add_argument(
+        "--variant",
+        choices=tuple(VARIANTS),
+        default="3.2b",
+        help="F.A.S.T. variant: 3.2b runners on parallel tracks, 3.1b rear runner in the "
+        "front runner's groove (Poirier 2011, pp. 80-81)",
+    )
     # Runner geometry. A `--runner SPEC` option (another group's runner definitions) will
     # set the rocker and the cross radius; it belongs here, resolved in _geometry().
     mu.add_argument(
@@ -124,6 +133,7 @@ def _inputs(ice_temp_c, speed_m_s, rocker_m, cross_radius_mm, front_kg, rear_kg,
         "front_load_kg": float(front_kg),
         "rear_load_kg": float(rear_kg),
         "solver": args.solver,
+        "variant": args.variant,
         "corrections": sorted(set(args.correction)),
     }
 
@@ -155,6 +165,7 @@ def evaluate(inputs: dict) -> dict:
         inputs["cross_radius_mm"] * 1e-3,
         solver=inputs["solver"],
         corrections=inputs["corrections"],
+        variant=inputs.get("variant", "3.2b"),
     )
     return {**result.summary(), **inputs, "front_load_N": front_n, "rear_load_N": rear_n}
 
@@ -284,7 +295,7 @@ def _cmd_mu(args) -> int:
 def _print_text(out: dict) -> None:
     corrections = ", ".join(out["corrections"]) or "none (listing as published)"
     print(
-        f"F.A.S.T. 3.2b, {out['solver']} solver, corrections: {corrections}\n"
+        f"F.A.S.T. {out['variant']}, {out['solver']} solver, corrections: {corrections}\n"
         f"  ice {out['ice_temp_c']:g} C, speed {out['speed_m_s']:g} m/s, "
         f"R = {out['rocker_m']:g} m, rc = {out['cross_radius_mm']:g} mm, "
         f"loads {out['front_load_kg']:g} / {out['rear_load_kg']:g} kg (front / rear)\n"
@@ -297,3 +308,13 @@ def _print_text(out: dict) -> None:
         f"  contact half width  {out['contact_half_width_front_m'] * 1e3:.4f} / "
         f"{out['contact_half_width_rear_m'] * 1e3:.4f} mm"
     )
+    if out["variant"] == "3.1b":
+        survives = "survives" if out["groove_melt_survives"] else "refreezes"
+        print(
+            f"  rear contact        trapezoid, half width "
+            f"{out['contact_min_half_width_rear_m'] * 1e3:.4f} -> "
+            f"{out['contact_half_width_rear_m'] * 1e3:.4f} mm\n"
+            f"  groove melt layer   {out['groove_melt_front_exit_center_m'] * 1e6:.3f} um at "
+            f"the front tail, {out['groove_refrozen_center_m'] * 1e6:.3f} um refreezes in "
+            f"{out['groove_gap_time_s'] * 1e3:.1f} ms: {survives} (centre strip)"
+        )

@@ -7,6 +7,10 @@ force P a (eqs. 4.15-4.19) plus the Couette shear mu_w v / h summed over the con
 fast conduction into the ice (eq. 4.29) and by squeeze flow (eq. 4.41), floored at the
 quasi-liquid layer. A 3.2b sled is one front and one rear runner on parallel tracks:
 mu = (sum of resistances) / (sum of normal loads), as the listing does (D.2, p. 208).
+A 3.1b sled (``sled_mu(..., variant="3.1b")``, pp. 80-86) runs the rear runner in the
+front runner's groove: trapezoidal rear contact (eqs. 4.10-4.14), only the rear runner's
+cross-section ploughs (eq. 4.15), and the groove strips start from the front runner's
+melt layer less what refreezes over the axle spacing (docs/fast31b.md).
 
 Two solvers compute the shear force:
 
@@ -22,12 +26,26 @@ with the names in :data:`CORRECTIONS` (docs/fast_anomalies.md quantifies each).
 
 from __future__ import annotations
 
+import dataclasses
+import math
 from collections.abc import Iterable
 from dataclasses import dataclass, field
+
+import numpy as np
 
 from friction import contact, ice
 
 SOLVERS = ("fast", "reference")
+
+#: F.A.S.T. variants of a sled (Poirier 2011, section 4.1.4, pp. 80-81).
+VARIANTS: dict[str, str] = {
+    "3.2b": "front and rear runner on parallel tracks (two grooves)",
+    "3.1b": "rear runner in the front runner's groove (one groove, trapezoidal rear contact)",
+}
+
+#: Distance between the front and rear runners' contacts [m] (listing D.2: ``da = 1.69``,
+#: "distance between the front and rear axels", pp. 190, 195).
+STANDARD_AXLE_SPACING_M = 1.69
 
 #: Named, opt-in corrections of anomalies of the D.2 listing. Default: none (the
 #: listing's published behaviour). Each is available in both solvers.
@@ -109,6 +127,15 @@ class ShearProblem:
     base_temp_c: float
     runner_superheat_c: float
     ice_thickness_m: float
+    #: Penetration at the leading edge [m]: 0 on flat ice, the front runner's d_max for
+    #: the rear runner of F.A.S.T. 3.1b (its contact then starts at the groove's half
+    #: width y_max, eqs. 4.10-4.12).
+    entry_penetration_m: float = 0.0
+
+    @property
+    def entry_half_width_m(self) -> float:
+        """Half width of the contact at the leading edge [m] (0, or y_max of the groove)."""
+        return float(contact.contact_half_width_m(self.entry_penetration_m, self.cross_radius_m))
 
 
 @dataclass(frozen=True)
@@ -128,6 +155,10 @@ class RunnerResult:
     hardness_pa: float
     solver: str
     corrections: tuple[str, ...] = field(default=())
+    #: Penetration at the leading edge [m] (0 on flat ice; the groove's depth for 3.1b).
+    entry_penetration_m: float = 0.0
+    #: Half width at the leading edge [m] (0; y_max of the groove for 3.1b's trapezoid).
+    entry_half_width_m: float = 0.0
 
     @property
     def resistance_n(self) -> float:
@@ -141,11 +172,86 @@ class RunnerResult:
 
 
 @dataclass(frozen=True)
+class GrooveMelt:
+    """The front runner's melt layer in its groove, and what is left of it for the rear runner.
+
+    F.A.S.T. 3.1b (p. 81): between the front runner's tail and the rear runner's leading
+    edge the melt layer refreezes by conduction into the ice for the time the sled takes
+    to travel the axle spacing; the rear runner meets what is left (never less than the
+    quasi-liquid layer). One entry per strip (reference solver: the listing's strips of
+    width dy) or quadrature node (fast solver) across the groove's half width.
+
+    Attributes
+    ----------
+    y_m : ndarray
+        Lateral position of each strip or node [m], 0 <= y <= y_max.
+    weight_m : ndarray
+        Width it stands for [m] (sums to about y_max).
+    contact_time_s : ndarray
+        Time it spent under the front runner [s] (its conduction clock at the tail).
+    front_exit_m : ndarray
+        Front runner's melt layer at the tail end [m] (fig. D.1).
+    refrozen_m : ndarray
+        Thickness that refreezes before the rear runner arrives [m]
+        (:func:`refrozen_thickness_m`).
+    rear_initial_m : ndarray
+        Melt layer the rear runner meets, max(front_exit - refrozen, qll) [m].
+    qll_m : float
+        Quasi-liquid layer thickness [m] (eq. 4.22).
+    gap_time_s : float
+        Axle spacing / speed [s].
+    """
+
+    y_m: np.ndarray
+    weight_m: np.ndarray
+    contact_time_s: np.ndarray
+    front_exit_m: np.ndarray
+    refrozen_m: np.ndarray
+    rear_initial_m: np.ndarray
+    qll_m: float
+    gap_time_s: float
+
+    @property
+    def surviving(self) -> np.ndarray:
+        """Where the front melt layer survives to the rear runner (above qll) [bool]."""
+        return self.front_exit_m - self.refrozen_m > self.qll_m
+
+    @property
+    def survives(self) -> bool:
+        """True if any of the front melt layer reaches the rear runner."""
+        return bool(np.any(self.surviving))
+
+    @property
+    def surviving_half_width_m(self) -> float:
+        """Half width of the groove where the melt layer survives [m]."""
+        return float(np.sum(self.weight_m[self.surviving]))
+
+    def summary(self) -> dict[str, float | bool]:
+        """Key figures at the groove's centre strip (SI units), for ``--json``."""
+        i = int(np.argmin(self.y_m))
+        return {
+            "groove_gap_time_s": self.gap_time_s,
+            "groove_melt_front_exit_center_m": float(self.front_exit_m[i]),
+            "groove_refrozen_center_m": float(self.refrozen_m[i]),
+            "groove_melt_rear_entry_center_m": float(self.rear_initial_m[i]),
+            "groove_melt_survives": self.survives,
+            "groove_surviving_half_width_m": self.surviving_half_width_m,
+        }
+
+
+@dataclass(frozen=True)
 class SledResult:
-    """F.A.S.T. 3.2b result for a sled: one front and one rear runner on parallel tracks."""
+    """F.A.S.T. 3.2b or 3.1b result for a sled: one front and one rear runner.
+
+    3.2b: the runners run on parallel tracks. 3.1b: the rear runner runs in the front
+    runner's groove (``groove`` holds the melt layer between them); the ploughing of
+    eq. 4.15, P a_r, is split as P a_f (front) and P (a_r - a_f) (rear).
+    """
 
     front: RunnerResult
     rear: RunnerResult
+    variant: str = "3.2b"
+    groove: GrooveMelt | None = None
 
     @property
     def mu(self) -> float:
@@ -194,9 +300,15 @@ class SledResult:
         """Contact half width of the rear runner [m] (eq. 4.5)."""
         return self.rear.contact_half_width_m
 
-    def summary(self) -> dict[str, float]:
-        """The sled's results under the keys of ``sled friction mu --json`` (SI units)."""
-        return {
+    def summary(self) -> dict[str, float | str | bool]:
+        """The sled's results under the keys of ``sled friction mu --json`` (SI units).
+
+        The rear contact is a trapezoid for 3.1b: ``contact_min_half_width_rear_m`` is its
+        narrow end (y_max of the groove; 0 for 3.2b's half ellipse) and
+        ``contact_half_width_rear_m`` its wide end (y_maxr, eq. 4.11).
+        """
+        out = {
+            "variant": self.variant,
             "mu": self.mu,
             "plough_force_N": self.plough_force_n,
             "shear_force_front_N": self.shear_force_front_n,
@@ -205,7 +317,13 @@ class SledResult:
             "contact_length_rear_m": self.contact_length_rear_m,
             "contact_half_width_front_m": self.contact_half_width_front_m,
             "contact_half_width_rear_m": self.contact_half_width_rear_m,
+            "contact_min_half_width_rear_m": self.rear.entry_half_width_m,
+            "max_penetration_front_m": self.front.max_penetration_m,
+            "max_penetration_rear_m": self.rear.max_penetration_m,
         }
+        if self.groove is not None:
+            out.update(self.groove.summary())
+        return out
 
 
 def check_corrections(corrections: Iterable[str]) -> tuple[str, ...]:
@@ -291,14 +409,158 @@ def plough_force_n(problem: ShearProblem) -> float:
     )
 
 
-def _shear_solver(solver: str):
+def _solver_module(solver: str):
     if solver == "fast":
-        from friction._continuum import shear_force_n
+        from friction import _continuum as module
     elif solver == "reference":
-        from friction._reference import shear_force_n
+        from friction import _reference as module
     else:
         raise ValueError(f"unknown solver {solver!r}; valid: {', '.join(SOLVERS)}")
-    return shear_force_n
+    return module
+
+
+def _shear_solver(solver: str):
+    return _solver_module(solver).shear_force_n
+
+
+def _groove_solver(solver: str):
+    return _solver_module(solver).groove_shear_force_n
+
+
+def groove_problem(front: ShearProblem, normal_load_n: float) -> ShearProblem:
+    """The rear runner of F.A.S.T. 3.1b: it runs in the groove of ``front``.
+
+    Parameters
+    ----------
+    front : ShearProblem
+        The front runner (:func:`shear_problem`); same ice, speed and runner geometry.
+    normal_load_n : float
+        Normal force of the rear runner on the ice [N], > 0.
+
+    Returns
+    -------
+    ShearProblem
+        With ``max_penetration_m`` = d_maxr (bisection, eqs. 4.13-4.14),
+        ``contact_length_m`` = l_sr (eq. 4.12), ``contact_half_width_m`` = y_maxr
+        (eq. 4.11) and ``entry_penetration_m`` = the front's d_max.
+
+    Raises
+    ------
+    ValueError
+        If the load is not positive, does not fit the bisection's interval
+        (:func:`friction.contact.groove_max_penetration_m`) or sinks the runner deeper
+        than its cross-sectional radius.
+
+    Notes
+    -----
+    Poirier (2011), eqs. 4.10-4.14, pp. 85-86; listing D.2, pp. 199-200 (commented 3.1b
+    block and ``l_dr``).
+    """
+    load = ice.positive("rear normal load", normal_load_n, "N")
+    dmax = front.max_penetration_m
+    rc = front.cross_radius_m
+    dmaxr = contact.groove_max_penetration_m(load, front.hardness_pa, front.rocker_m, rc, dmax)
+    if dmaxr >= rc:
+        raise ValueError(
+            f"rear normal load {load:g} N sinks the runner {dmaxr * 1e3:.3g} mm deep in the "
+            f"groove, beyond its cross-sectional radius {rc * 1e3:g} mm (eqs. 4.10-4.14 "
+            "need d_maxr < rc)"
+        )
+    return dataclasses.replace(
+        front,
+        max_penetration_m=dmaxr,
+        contact_length_m=contact.contact_length_m(dmaxr - dmax, front.rocker_m),
+        contact_half_width_m=float(contact.contact_half_width_m(dmaxr, rc)),
+        entry_penetration_m=dmax,
+    )
+
+
+def refrozen_thickness_m(contact_time_s, gap_time_s: float, problem: ShearProblem):
+    """Melt-layer thickness that refreezes in the groove before the rear runner arrives.
+
+    Parameters
+    ----------
+    contact_time_s : float or ndarray
+        Time the ice under the strip spent under the front runner [s]: the age t1 of
+        its conduction clock at the front runner's tail.
+    gap_time_s : float
+        Time until the rear runner arrives, axle spacing / speed [s].
+    problem : ShearProblem
+        The front runner (temperatures, ice thickness).
+
+    Returns
+    -------
+    float or ndarray
+        dh = [2 (T_m - T_i) sqrt(k_i rho_i c_i / pi) (sqrt(t1 + dt) - sqrt(t1))
+        + k_i (T_i - T_b) / h_ice dt] / (rho_w l_f) [m], >= 0.
+
+    Notes
+    -----
+    Poirier (2011), p. 81: "I then use the heat flux into the ice surface to determine
+    whether the melt layer has the time to refreeze before the passing of the second
+    blade"; the listing's refreeze code is not printed (p. 205). The model chosen here
+    (docs/fast31b.md) continues the two conduction terms of eq. 4.29 into the ice,
+    fast (eq. 4.25, the semi-infinite ice surface held at T_m since the strip's first
+    contact) and slow (eq. 4.24), past the runner's tail, and integrates them over the
+    gap; shear heating and the runner's heat (eqs. 4.23, 4.26) stop with the contact.
+    """
+    t1 = np.asarray(contact_time_s, dtype=float)
+    dt = float(gap_time_s)
+    fast_flux = (
+        2.0
+        * (problem.melt_temp_c - problem.ice_temp_c)
+        * math.sqrt(ice.K_ICE * ice.RHO_ICE * ice.C_ICE / math.pi)
+        * (np.sqrt(t1 + dt) - np.sqrt(t1))
+    )
+    slow_flux = (
+        ice.K_ICE * (problem.ice_temp_c - problem.base_temp_c) / problem.ice_thickness_m * dt
+    )
+    return np.maximum(fast_flux + slow_flux, 0.0) / (ice.RHO_WATER * ice.L_FUSION)
+
+
+def groove_melt(
+    y_m, weight_m, contact_time_s, front_exit_m, gap_time_s: float, problem: ShearProblem
+) -> GrooveMelt:
+    """Assemble :class:`GrooveMelt`: refreeze the front exit layer, floor it at qll."""
+    front_exit = np.asarray(front_exit_m, dtype=float)
+    refrozen = refrozen_thickness_m(contact_time_s, gap_time_s, problem)
+    return GrooveMelt(
+        y_m=np.asarray(y_m, dtype=float),
+        weight_m=np.asarray(weight_m, dtype=float),
+        contact_time_s=np.asarray(contact_time_s, dtype=float),
+        front_exit_m=front_exit,
+        refrozen_m=refrozen,
+        rear_initial_m=np.maximum(front_exit - refrozen, problem.qll_m),
+        qll_m=problem.qll_m,
+        gap_time_s=float(gap_time_s),
+    )
+
+
+def _runner_result(
+    normal_load_n: float,
+    problem: ShearProblem,
+    plough_n: float,
+    shear_n: float,
+    solver: str,
+    names: tuple[str, ...],
+) -> RunnerResult:
+    return RunnerResult(
+        normal_load_n=float(normal_load_n),
+        speed_m_s=problem.speed_m_s,
+        ice_temp_c=problem.ice_temp_c,
+        rocker_m=problem.rocker_m,
+        cross_radius_m=problem.cross_radius_m,
+        plough_force_n=float(plough_n),
+        shear_force_n=float(shear_n),
+        contact_length_m=problem.contact_length_m,
+        contact_half_width_m=problem.contact_half_width_m,
+        max_penetration_m=problem.max_penetration_m,
+        hardness_pa=problem.hardness_pa,
+        solver=solver,
+        corrections=names,
+        entry_penetration_m=problem.entry_penetration_m,
+        entry_half_width_m=problem.entry_half_width_m,
+    )
 
 
 def runner_resistance(
@@ -346,22 +608,7 @@ def runner_resistance(
         normal_load_n, speed_m_s, ice_temp_c, rocker_m, cross_radius_m, conditions
     )
     shear = _shear_solver(solver)(problem, frozenset(names))
-    plough = plough_force_n(problem)
-    return RunnerResult(
-        normal_load_n=float(normal_load_n),
-        speed_m_s=problem.speed_m_s,
-        ice_temp_c=problem.ice_temp_c,
-        rocker_m=problem.rocker_m,
-        cross_radius_m=problem.cross_radius_m,
-        plough_force_n=plough,
-        shear_force_n=float(shear),
-        contact_length_m=problem.contact_length_m,
-        contact_half_width_m=problem.contact_half_width_m,
-        max_penetration_m=problem.max_penetration_m,
-        hardness_pa=problem.hardness_pa,
-        solver=solver,
-        corrections=names,
-    )
+    return _runner_result(normal_load_n, problem, plough_force_n(problem), shear, solver, names)
 
 
 def standard_load_n(mass_kg: float) -> float:
@@ -381,8 +628,9 @@ def sled_mu(
     corrections: Iterable[str] = (),
     conditions: IceConditions = IceConditions(),
     variant: str = "3.2b",
+    axle_spacing_m: float = STANDARD_AXLE_SPACING_M,
 ) -> SledResult:
-    """Coefficient of friction of a sled: F.A.S.T. 3.2b, front and rear runner on parallel tracks.
+    """Coefficient of friction of a sled with one front and one rear runner (F.A.S.T. 3.2b/3.1b).
 
     Parameters
     ----------
@@ -397,8 +645,12 @@ def sled_mu(
         Runner rocker and cross-sectional radius [m] (both runners).
     solver, corrections, conditions
         As for :func:`runner_resistance`.
-    variant : {"3.2b"}
-        Model variant.
+    variant : {"3.2b", "3.1b"}
+        "3.2b": the runners on parallel tracks, two independent 3.0b runners.
+        "3.1b": the rear runner in the front runner's groove (:data:`VARIANTS`).
+    axle_spacing_m : float
+        Distance the groove's melt layer travels between the runners [m], > 0 (3.1b
+        only; default 1.69 m, listing ``da``).
 
     Returns
     -------
@@ -407,20 +659,50 @@ def sled_mu(
 
     Notes
     -----
-    Poirier (2011), section 4.1.4 (p. 81) and listing D.2 (p. 208):
-    ``frict_coeff = force_total / down_force_tot``.
+    Poirier (2011), section 4.1.4 (pp. 80-81) and listing D.2 (p. 208):
+    ``frict_coeff = force_total / down_force_tot``. 3.1b: rear contact of eqs.
+    4.10-4.14, ploughing P a_r only (eqs. 4.15-4.17), rear penetration from the front
+    groove (p. 205, commented line), refreeze over axle spacing / speed (p. 81;
+    :func:`refrozen_thickness_m`); docs/fast31b.md.
     """
-    if variant != "3.2b":
-        raise ValueError(f"unknown F.A.S.T. variant {variant!r}; valid: 3.2b")
+    if variant not in VARIANTS:
+        raise ValueError(f"unknown F.A.S.T. variant {variant!r}; valid: {', '.join(VARIANTS)}")
     front = standard_load_n(STANDARD_FRONT_MASS_KG) if front_load_n is None else front_load_n
     rear = standard_load_n(STANDARD_REAR_MASS_KG) if rear_load_n is None else rear_load_n
-    kwargs = dict(solver=solver, corrections=corrections, conditions=conditions)
+    names = check_corrections(corrections)
+    if variant == "3.1b":
+        return _groove_sled(
+            front, rear, speed_m_s, ice_temp_c, rocker_m, cross_radius_m,
+            solver, names, conditions, axle_spacing_m,
+        )  # fmt: skip
+    kwargs = dict(solver=solver, corrections=names, conditions=conditions)
     # Validate both runners before the (possibly slow) solves.
     for load in (front, rear):
         shear_problem(load, speed_m_s, ice_temp_c, rocker_m, cross_radius_m, conditions)
     _shear_solver(solver)
-    check_corrections(corrections)
     return SledResult(
         front=runner_resistance(front, speed_m_s, ice_temp_c, rocker_m, cross_radius_m, **kwargs),
         rear=runner_resistance(rear, speed_m_s, ice_temp_c, rocker_m, cross_radius_m, **kwargs),
+    )
+
+
+def _groove_sled(
+    front_load_n, rear_load_n, speed_m_s, ice_temp_c, rocker_m, cross_radius_m,
+    solver, names, conditions, axle_spacing_m,
+) -> SledResult:  # fmt: skip
+    """F.A.S.T. 3.1b: front runner on flat ice, rear runner in its groove (see sled_mu)."""
+    spacing = ice.positive("axle spacing", axle_spacing_m, "m")
+    front = shear_problem(front_load_n, speed_m_s, ice_temp_c, rocker_m, cross_radius_m, conditions)
+    rear = groove_problem(front, rear_load_n)
+    solve = _groove_solver(solver)
+    shear_front, shear_rear, melt = solve(front, rear, frozenset(names), spacing / front.speed_m_s)
+    # eq. 4.15: only the rear runner's cross-section a_r ploughs; the front runner
+    # ploughs a_f of it first (eq. 4.18), the rear runner the rest.
+    plough_front = plough_force_n(front)
+    plough_rear = plough_force_n(rear) - plough_front
+    return SledResult(
+        front=_runner_result(front_load_n, front, plough_front, shear_front, solver, names),
+        rear=_runner_result(rear_load_n, rear, plough_rear, shear_rear, solver, names),
+        variant="3.1b",
+        groove=melt,
     )
