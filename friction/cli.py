@@ -59,10 +59,16 @@ def register(subparsers) -> None:
         help="F.A.S.T. variant: 3.2b runners on parallel tracks, 3.1b rear runner in the "
         "front runner's groove (Poirier 2011, pp. 80-81)",
     )
-    # Runner geometry. A `--runner SPEC` option (another group's runner definitions) will
-    # set the rocker and the cross radius; it belongs here, resolved in _geometry().
+    # Runner geometry: a constant rocker, or a runner profile (models.runners).
     mu.add_argument(
         "--rocker", type=float, metavar="M", default=STANDARD_ROCKER_M, help="rocker R [m]"
+    )
+    mu.add_argument(
+        "--runner",
+        metavar="SPEC",
+        help="runner profile (designed-front | designed-rear | lg | lg-rear | constant:R): each "
+        "runner at the profile's effective rocker for its load (models.runners); the result "
+        "also gives mu with the constant --rocker and the change (3.2b only)",
     )
     mu.add_argument(
         "--cross-radius",
@@ -120,7 +126,7 @@ def _group_help(group) -> int:
 
 
 def _geometry(args) -> tuple[float, float]:
-    """Rocker [m] and cross radius [m] from the command line (the --runner SPEC hook)."""
+    """Constant rocker [m] and cross radius [m] from the command line."""
     return args.rocker, args.cross_radius * 1e-3
 
 
@@ -135,6 +141,7 @@ def _inputs(ice_temp_c, speed_m_s, rocker_m, cross_radius_mm, front_kg, rear_kg,
         "solver": args.solver,
         "variant": args.variant,
         "corrections": sorted(set(args.correction)),
+        "runner": args.runner,
     }
 
 
@@ -156,18 +163,32 @@ def evaluate(inputs: dict) -> dict:
 
     front_n = standard_load_n(inputs["front_load_kg"])
     rear_n = standard_load_n(inputs["rear_load_kg"])
-    result = sled_mu(
-        inputs["ice_temp_c"],
-        inputs["speed_m_s"],
-        front_n,
-        rear_n,
-        inputs["rocker_m"],
-        inputs["cross_radius_mm"] * 1e-3,
-        solver=inputs["solver"],
-        corrections=inputs["corrections"],
-        variant=inputs.get("variant", "3.2b"),
-    )
-    return {**result.summary(), **inputs, "front_load_N": front_n, "rear_load_N": rear_n}
+    options = dict(solver=inputs["solver"], corrections=inputs["corrections"])
+    variant = inputs.get("variant", "3.2b")
+    args = (inputs["ice_temp_c"], inputs["speed_m_s"], front_n, rear_n)
+    rc = inputs["cross_radius_mm"] * 1e-3
+    result = sled_mu(*args, inputs["rocker_m"], rc, variant=variant, **options)
+    out = {**result.summary(), **inputs, "front_load_N": front_n, "rear_load_N": rear_n}
+    if inputs.get("runner") is None:
+        return out
+    if variant != "3.2b":
+        raise ValueError(
+            "--runner needs --variant 3.2b: in 3.1b the rear runner runs in the front "
+            "runner's groove, which assumes one rocker for both"
+        )
+    from models.runners import sled_mu_for_runner
+
+    profiled = sled_mu_for_runner(inputs["runner"], *args, rc, **options)
+    return {
+        **profiled.summary(),
+        **inputs,
+        "front_load_N": front_n,
+        "rear_load_N": rear_n,
+        "rocker_front_m": profiled.front.rocker_m,
+        "rocker_rear_m": profiled.rear.rocker_m,
+        "mu_constant_rocker": result.mu,
+        "mu_change_vs_constant_rocker": profiled.mu / result.mu - 1.0,
+    }
 
 
 def read_rows(path: Path, defaults: dict) -> list[tuple[int, dict]]:
@@ -308,6 +329,13 @@ def _print_text(out: dict) -> None:
         f"  contact half width  {out['contact_half_width_front_m'] * 1e3:.4f} / "
         f"{out['contact_half_width_rear_m'] * 1e3:.4f} mm"
     )
+    if out.get("runner"):
+        print(
+            f"  runner {out['runner']}: effective rocker {out['rocker_front_m']:.2f} / "
+            f"{out['rocker_rear_m']:.2f} m (front / rear); with the constant R = "
+            f"{out['rocker_m']:g} m mu = {out['mu_constant_rocker']:.5e}, change "
+            f"{out['mu_change_vs_constant_rocker'] * 100:+.2f} %"
+        )
     if out["variant"] == "3.1b":
         survives = "survives" if out["groove_melt_survives"] else "refreezes"
         print(

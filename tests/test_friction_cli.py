@@ -180,3 +180,44 @@ def test_reference_end_to_end_in_a_subprocess():
     out = json.loads(proc.stdout)
     assert out["mu"] == pytest.approx(1.5131325294566087e-3, rel=1e-9)
     assert out["solver"] == "reference"
+
+
+def test_runner_profile_reports_mu_and_change_vs_constant_rocker(capsys):
+    """Issue 8: `--runner lg` and `--runner designed-front` give mu and its change
+    against the 34 m constant rocker. Recorded values (fast solver, -5 C, 30 m/s, the
+    thesis loads; docs/runners.md): LG flatter (effective rockers ~43 / 42 m), mu -8.1 %;
+    the designed front runner more curved (~25.8 m), mu +11.9 %. 0.5 % (absolute) covers
+    the effective-rocker root finding and the fast solver's resolution."""
+    changes = {}
+    for spec in ("lg", "designed-front"):
+        assert (
+            main(
+                ["friction", "mu", "--ice-temp", "-5", "--speed", "30", "--runner", spec, "--json"]
+            )
+            == 0
+        )
+        out = json.loads(capsys.readouterr().out)
+        assert out["runner"] == spec and out["mu"] > 0
+        assert out["mu"] == pytest.approx(
+            out["mu_constant_rocker"] * (1 + out["mu_change_vs_constant_rocker"])
+        )
+        changes[spec] = out["mu_change_vs_constant_rocker"]
+    assert changes["lg"] == pytest.approx(-0.081, abs=0.005)
+    assert changes["designed-front"] == pytest.approx(0.119, abs=0.005)
+    assert (
+        main(
+            [
+                "friction",
+                "mu",
+                "--ice-temp",
+                "-5",
+                "--speed",
+                "30",
+                "--runner",
+                "lg",
+                "--variant",
+                "3.1b",
+            ]
+        )
+        == 2
+    )
