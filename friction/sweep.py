@@ -24,10 +24,11 @@ import itertools
 import json
 import math
 import os
-import tempfile
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+
+from sled.fileio import atomic_path, save_figure
 
 #: Model variants and the model family that evaluates them.
 VARIANTS = {"3.2b": "sled", "3.1b": "sled", "1.5": "skate"}
@@ -348,14 +349,6 @@ def run_sweep(
 # ------------------------------------------------------------------ writing tables
 
 
-def _atomic_target(path: Path):
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    os.close(fd)
-    return path, Path(tmp)
-
-
 def write_table(table: SweepTable, path, *, fmt: str | None = None) -> Path:
     """Write the table as CSV or Parquet (by ``fmt`` or the suffix), atomically.
 
@@ -366,8 +359,7 @@ def write_table(table: SweepTable, path, *, fmt: str | None = None) -> Path:
     fmt = fmt or ("parquet" if path.suffix.lower() in (".parquet", ".pq") else "csv")
     if fmt not in ("csv", "parquet"):
         raise ValueError(f"table format {fmt!r}; valid formats: csv, parquet")
-    path, tmp = _atomic_target(path)
-    try:
+    with atomic_path(path) as tmp:
         if fmt == "csv":
             with open(tmp, "w", newline="") as fh:
                 w = csv.writer(fh)
@@ -380,9 +372,6 @@ def write_table(table: SweepTable, path, *, fmt: str | None = None) -> Path:
 
             data = {c: table.column(c) for c in table.columns}
             pq.write_table(pa.table(data), tmp)
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
     return path
 
 
@@ -435,13 +424,8 @@ CURVES_KEY = "sled:curves"
 
 def _save(fig, path: Path, curves: dict) -> Path:
     """Save a figure atomically, with the plotted data as JSON in the PNG's metadata."""
-    path, tmp = _atomic_target(path)
-    try:
-        fig.savefig(tmp, format="png", dpi=110, metadata={CURVES_KEY: json.dumps(curves)})
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
-    return path
+    save_figure(fig, path, format="png", dpi=110, metadata={CURVES_KEY: json.dumps(curves)})
+    return Path(path)
 
 
 def read_plot_curves(path) -> dict:
