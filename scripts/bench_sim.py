@@ -29,23 +29,30 @@ TARGET_REALTIME = 30.0
 TARGET_RECORDING_OVERHEAD = 0.20
 
 
-def bench(n_steps: int = 20000, repeats: int = 3, track: str = "incline:6.8:1000") -> dict:
-    """Measure bare and full step throughput on the same model; best of ``repeats``."""
-    import mujoco
-    import numpy as np
+def bench_config(track: str, duration_s: float, record: bool = True):
+    """The benchmarked run: 2-man sled at 20 m/s, tabulated F.A.S.T. at -7.6 C, 1 ms step."""
+    from sled.simulation import RunConfig
 
-    from sled.simulation import RunConfig, prepare, run_prepared
-
-    config = RunConfig(
+    return RunConfig(
         sled="2man",
         track=track,
         entry_speed_m_s=20.0,
         friction="fast",
         ice_temp_c=-7.6,
-        record=False,
-        duration_s=n_steps * 1e-3,
+        record=record,
+        duration_s=duration_s,
         timestep_s=1e-3,
     )
+
+
+def bench(n_steps: int = 20000, repeats: int = 3, track: str = "incline:6.8:1000") -> dict:
+    """Measure bare and full step throughput on the same model; best of ``repeats``."""
+    import mujoco
+    import numpy as np
+
+    from sled.simulation import prepare, run_prepared
+
+    config = bench_config(track, n_steps * 1e-3, record=False)
     prep = prepare(config)
     model, data = prep.model, prep.data
     run_prepared(prep)  # warm-up: numba compile / cache load
@@ -92,17 +99,9 @@ def bench_recording(
     from pathlib import Path
 
     from sled.recording import record_run
-    from sled.simulation import RunConfig, simulate
+    from sled.simulation import simulate
 
-    config = RunConfig(
-        sled="2man",
-        track=track,
-        entry_speed_m_s=20.0,
-        friction="fast",
-        ice_temp_c=-7.6,
-        duration_s=duration_s,
-        timestep_s=1e-3,
-    )
+    config = bench_config(track, duration_s)
     with tempfile.TemporaryDirectory() as tmp:
         rrd = Path(tmp) / "run.rrd"
         record_run(simulate(config), rrd)  # warm-up: numba, rerun import, mesh code

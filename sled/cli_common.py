@@ -38,15 +38,16 @@ def progress_bar(desc: str, enabled: bool = True) -> Iterator[Callable[[int, int
         bar.close()
 
 
-def _jsonable(value):
+def jsonable(value):
+    """``value`` with numpy values as Python ones and non-finite floats as None (JSON-safe)."""
     if isinstance(value, dict):
-        return {str(k): _jsonable(v) for k, v in value.items()}
+        return {str(k): jsonable(v) for k, v in value.items()}
     if isinstance(value, list | tuple):
-        return [_jsonable(v) for v in value]
+        return [jsonable(v) for v in value]
     if isinstance(value, np.ndarray):
-        return _jsonable(value.tolist())
+        return jsonable(value.tolist())
     if isinstance(value, np.generic):
-        return _jsonable(value.item())
+        return jsonable(value.item())
     if isinstance(value, float) and not math.isfinite(value):
         return None
     return value
@@ -54,5 +55,5 @@ def _jsonable(value):
 
 def print_json(obj) -> None:
     """Print ``obj`` as indented JSON (numpy values converted, non-finite floats as null)."""
-    json.dump(_jsonable(obj), sys.stdout, indent=2)
+    json.dump(jsonable(obj), sys.stdout, indent=2)
     sys.stdout.write("\n")

@@ -46,6 +46,7 @@ from pathlib import Path
 import numpy as np
 
 from sled import radar
+from sled.cli_common import jsonable
 from sled.fileio import atomic_directory
 
 # -- published values -------------------------------------------------------------------
@@ -1200,18 +1201,6 @@ def markdown_table(validation: Validation) -> str:
     return "\n".join(lines)
 
 
-def _jsonable(value):
-    if isinstance(value, dict):
-        return {str(k): _jsonable(v) for k, v in value.items()}
-    if isinstance(value, list | tuple):
-        return [_jsonable(v) for v in value]
-    if isinstance(value, np.generic):
-        return _jsonable(value.item())
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    return value
-
-
 def _line_plot(ax, analysis, thesis_line, label):
     """Runs of an analysis by station, its fit with 95 % band, and the thesis' line."""
     names = list(dict.fromkeys(run.station for run in analysis.runs))
@@ -1370,7 +1359,7 @@ def write_report(path, design: Design = FULL, progress=None) -> Validation:
         validation = run_validation(design, tmp / "campaigns", progress)
         write_figures(validation, tmp)
         (tmp / "validation.md").write_text(markdown_table(validation), encoding="utf-8")
-        text = json.dumps(_jsonable(validation.to_dict()), indent=2)
+        text = json.dumps(jsonable(validation.to_dict()), indent=2)
         (tmp / "validation.json").write_text(text + "\n", encoding="utf-8")
     validation.campaign_dir = final / "campaigns"
     return validation
