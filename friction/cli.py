@@ -20,6 +20,11 @@ from pathlib import Path
 CSV_REQUIRED = ("ice_temp_c", "speed_m_s")
 CSV_OPTIONAL = ("rocker_m", "cross_radius_mm", "front_load_kg", "rear_load_kg")
 
+RUNNER_NEEDS_32B = (
+    "--runner needs --variant 3.2b: in 3.1b the rear runner runs in the front runner's "
+    "groove, which assumes one rocker for both"
+)
+
 
 def register(subparsers) -> None:
     """Add the ``friction`` group (``mu``, and ``sweep`` from :mod:`friction.sweep_cli`)."""
@@ -41,11 +46,12 @@ def register(subparsers) -> None:
 
     mu = friction_subparsers.add_parser(
         "mu",
-        help="friction coefficient of a sled at one ice temperature and speed (F.A.S.T. 3.2b)",
+        help="friction coefficient of a sled at one ice temperature and speed (F.A.S.T.)",
         description=(
             "Friction coefficient mu = (ploughing + shear of both runners) / (their loads) "
             "of a sled with one front and one rear runner on parallel tracks (F.A.S.T. 3.2b, "
-            "Poirier 2011, listing D.2). Defaults are the thesis' standard case."
+            "Poirier 2011, listing D.2), or with --variant 3.1b the rear runner in the front "
+            "runner's groove. Defaults are the thesis' standard case."
         ),
         formatter_class=argparse.ArgumentDefaultsHelpFormatter,
     )
@@ -165,17 +171,14 @@ def evaluate(inputs: dict) -> dict:
     rear_n = standard_load_n(inputs["rear_load_kg"])
     options = dict(solver=inputs["solver"], corrections=inputs["corrections"])
     variant = inputs.get("variant", "3.2b")
+    if inputs.get("runner") is not None and variant != "3.2b":
+        raise ValueError(RUNNER_NEEDS_32B)
     args = (inputs["ice_temp_c"], inputs["speed_m_s"], front_n, rear_n)
     rc = inputs["cross_radius_mm"] * 1e-3
     result = sled_mu(*args, inputs["rocker_m"], rc, variant=variant, **options)
     out = {**result.summary(), **inputs, "front_load_N": front_n, "rear_load_N": rear_n}
     if inputs.get("runner") is None:
         return out
-    if variant != "3.2b":
-        raise ValueError(
-            "--runner needs --variant 3.2b: in 3.1b the rear runner runs in the front "
-            "runner's groove, which assumes one rocker for both"
-        )
     from models.runners import sled_mu_for_runner
 
     profiled = sled_mu_for_runner(inputs["runner"], *args, rc, **options)
@@ -287,7 +290,12 @@ def _cmd_mu(args) -> int:
     all_inputs = [
         (line, _inputs(*[v[c] for c in CSV_REQUIRED + CSV_OPTIONAL], args)) for line, v in rows
     ]
-    _warm_up(args.solver, all_inputs[0][1])
+    if args.runner is not None and args.variant != "3.2b":
+        raise ValueError(RUNNER_NEEDS_32B)
+    try:
+        _warm_up(args.solver, all_inputs[0][1])
+    except ValueError as exc:
+        raise ValueError(f"{args.from_csv}:{all_inputs[0][0]}: {exc}") from None
     results = []
     elapsed = 0.0
     with progress_bar("friction mu", enabled=not args.no_progress) as progress:

@@ -262,7 +262,8 @@ class SledResult:
 
     @property
     def plough_force_n(self) -> float:
-        """Ploughing force of both runners, P (a_f + a_r) [N] (eq. 4.19)."""
+        """Ploughing force of both runners [N]: P (a_f + a_r) for 3.2b (eq. 4.19), P a_r for
+        3.1b (eq. 4.15)."""
         return self.front.plough_force_n + self.rear.plough_force_n
 
     @property

@@ -78,6 +78,14 @@ def check_point(params: Mapping) -> None:
                 f"parameter {name!r} does not apply to variant "
                 f"{params.get('variant', DEFAULT_VARIANT)!r}; it accepts: {', '.join(valid)}"
             )
+    if family == "sled":  # fail before any worker starts, not inside one
+        from friction import fast
+
+        fast.check_corrections(params.get("corrections", ()))
+        if params.get("solver", "fast") not in fast.SOLVERS:
+            raise ValueError(
+                f"unknown solver {params['solver']!r}; valid: {', '.join(fast.SOLVERS)}"
+            )
 
 
 def evaluate_point(params: Mapping) -> dict:

@@ -170,14 +170,16 @@ def _check(value, low, high, what):
                 high,
             )
         raise ValueError(
-            "friction table: speed [m/s] above the table (value, low, high)", value, low, high
+            "friction table: speed [m/s] outside the table (value, low, high)", value, low, high
         )
 
 
 @njit(cache=True)
 def _clamped_log_speed(speed, v_min, v_max):
-    if not speed <= v_max:  # also NaN
-        _check(speed, v_min, v_max, 2)
+    # Speeds in (0, v_min) clamp to v_min (the model diverges as v -> 0); a negative,
+    # NaN or too high speed raises, as in the Python API.
+    if not (0.0 <= speed <= v_max):
+        _check(speed, 0.0, v_max, 2)
     return math.log(max(speed, v_min))
 
 
@@ -305,7 +307,14 @@ def cache_dir() -> Path:
 
 
 def _ice_constants() -> dict[str, float]:
-    return {k: v for k, v in vars(ice).items() if k.isupper() and isinstance(v, float)}
+    # Every numeric module constant of friction.ice enters the key. The coefficients
+    # written inside ice_hardness_pa and quasi_liquid_layer_m do not: changing them
+    # requires bumping TABLE_VERSION.
+    return {
+        k: float(v)
+        for k, v in vars(ice).items()
+        if k.isupper() and isinstance(v, int | float) and not isinstance(v, bool)
+    }
 
 
 def table_key(

@@ -65,8 +65,8 @@ def main(argv: list[str] | None = None) -> int:
 
     points = SAMPLE[: max(1, min(args.reference_points, len(SAMPLE)))]
 
-    # Reference: one call per point (seconds each); the first call includes no
-    # compilation because the kernel is compiled (or loaded from cache) beforehand.
+    # Reference: one call per point (seconds each). Warm-up first: a full thesis-grid run
+    # of a light sled compiles (or loads from cache) the kernel, so no timed call compiles.
     fast.sled_mu(-10.0, 1.0, 50.0, 50.0, solver="reference")
     ref_times, deviations = [], []
     for t_i, v in points:

@@ -795,8 +795,8 @@ def _station_means(runs, x, y, exact_slope, g) -> list[StationMean]:
         sd_deg = [runs[i].slope_sd_deg for i in idx if runs[i].slope_sd_deg is not None]
         theta = np.radians(np.mean([runs[i].slope_deg for i in idx]))
         slope_term = g * math.cos(theta) * math.radians(max(sd_deg)) if sd_deg else 0.0
-        if exact_slope:
-            slope_term /= math.cos(theta)
+        if exact_slope:  # y = (a - g sin theta) / cos theta: dy/dtheta ~ -g / cos^2 theta
+            slope_term /= math.cos(theta) ** 2
         stations.append(
             StationMean(
                 station=name,

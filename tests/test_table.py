@@ -128,6 +128,14 @@ def test_numba_kernel_raises_outside_the_grid(default_table):
         table_kernel(*args, 800.0, 26.0, 0.0)
     with pytest.raises(ValueError, match="normal load"):
         table_kernel(*args, 1e5, 26.0, -6.0)
+    # Negative (a sign error in the caller) or too high speeds raise as in Python; only
+    # speeds in (0, v_min) clamp.
+    for speed in (-1.0, 1e3):
+        with pytest.raises(ValueError, match="speed"):
+            table_kernel(*args, 800.0, speed, -6.0)
+    assert table_kernel(*args, 800.0, 0.01, -6.0) == table_kernel(
+        *args, 800.0, default_table.grid.speed_min_m_s, -6.0
+    )
 
 
 def test_two_d_table_equals_three_d(default_table):
