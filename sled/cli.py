@@ -16,6 +16,8 @@ import argparse
 import importlib
 import sys
 
+from sled.results import SimulationError
+
 # Modules that contribute subcommands, in the order they appear in ``sled --help``.
 COMMAND_MODULES = (
     "sled.run_cli",  # sled run, sled bench
@@ -48,7 +50,7 @@ def main(argv: list[str] | None = None) -> int:
         return 0 if args.command is None else 2
     try:
         return int(args.func(args) or 0)
-    except (ValueError, FileNotFoundError, KeyError) as exc:
+    except (ValueError, FileNotFoundError, KeyError, SimulationError) as exc:
         # Bad input: say what was wrong (the message names the file, line and valid range).
         message = exc.args[0] if isinstance(exc, KeyError) and exc.args else exc
         print(f"sled {args.command}: error: {message}", file=sys.stderr)

@@ -17,6 +17,10 @@ import numpy as np
 RUNNERS = ("FL", "FR", "RL", "RR")
 
 
+class SimulationError(RuntimeError):
+    """MuJoCo reported a warning (the run is not trustworthy) or the state went bad."""
+
+
 @dataclass(frozen=True)
 class Event:
     """Something that happened during a run, for the text log of a recording."""

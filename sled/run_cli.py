@@ -29,7 +29,7 @@ def register(subparsers) -> None:
         type=float,
         default=None,
         metavar="KG",
-        help="total sled mass [kg] (scales every part)",
+        help="sled mass before --added-mass [kg] (scales every part)",
     )
     run.add_argument(
         "--track",
@@ -77,7 +77,7 @@ def register(subparsers) -> None:
         type=float,
         default=4.75,
         metavar="MM",
-        help="runner cross-sectional radius [mm]",
+        help="runner cross-sectional radius [mm], 1-20",
     )
     drag = run.add_mutually_exclusive_group()
     drag.add_argument("--cda", type=float, default=None, metavar="M2", help="drag area [m2]")
@@ -153,6 +153,10 @@ def config_from_args(args):
     the edge converted to SI)."""
     from sled.simulation import C3_C4_ENTRY_SPEED_M_S, RunConfig
 
+    if not 1.0 <= args.cross_radius <= 20.0:
+        raise ValueError(
+            f"--cross-radius = {args.cross_radius:g} mm is outside the valid range [1, 20] mm"
+        )
     return RunConfig(
         sled=args.sled,
         added_mass_kg=args.added_mass,

@@ -42,7 +42,7 @@ import numpy as np
 
 from friction.ice import ValidRange
 from friction.table import eval_runner_2d
-from sled.results import RUNNERS, Event, RunResult
+from sled.results import RUNNERS, Event, RunResult, SimulationError
 from tracks.geometry import CrestContactCorrection
 
 # -- air ---------------------------------------------------------------------------------
@@ -68,6 +68,12 @@ VALID_RANGES = {
     "cda_m2": ValidRange("drag area", 0.0, 2.0, "m2", "CdA = 0.18 m2, p. 138"),
     "alpha_kg_m": ValidRange("drag constant", 0.0, 2.0, "kg/m", "alpha = 0.20 kg/m, p. 126"),
     "duration_s": ValidRange("duration", 1e-3, 3600.0, "s", "one descent"),
+    "v_eps_m_s": ValidRange("reversal ramp speed", 1e-4, 1.0, "m/s", "v_eps = 0.01 m/s"),
+    "grip_s_m": ValidRange("lateral grip coefficient", 0.0, 100.0, "s/m", "c = 2 s/m"),
+    "grip_max": ValidRange("lateral grip cap", 0.0, 5.0, "-", "1 x the runner load"),
+    "lift_alpha_kg_m": ValidRange("lift constant", 0.0, 2.0, "kg/m", "default 0, p. 124"),
+    "lateral_speed_m_s": ValidRange("lateral kick", -5.0, 5.0, "m/s", "a 0.1 m/s kick"),
+    "yaw_rate_rad_s": ValidRange("yaw-rate kick", -5.0, 5.0, "rad/s", "a 0.1 rad/s kick"),
 }
 
 
@@ -185,8 +191,9 @@ def callable_grid(func, max_load_n: float) -> np.ndarray:
     Returns
     -------
     ndarray, shape (2, GRID_N_LOAD, GRID_N_SPEED)
-        Plane 1: resistance ``mu N`` [N] at loads ``linspace(0, max_load_n)`` and speeds
-        ``linspace(0, GRID_SPEED_MAX_M_S)``; plane 0 (ploughing): NaN.
+        Plane 1: ``mu`` [-] at loads ``linspace(0, max_load_n)`` and speeds
+        ``linspace(0, GRID_SPEED_MAX_M_S)`` (the kernel multiplies by the load, so loads
+        beyond the grid keep the edge mu); plane 0 (ploughing): NaN.
     """
     loads = np.linspace(0.0, max_load_n, GRID_N_LOAD)
     speeds = np.linspace(0.0, GRID_SPEED_MAX_M_S, GRID_N_SPEED)
@@ -196,7 +203,7 @@ def callable_grid(func, max_load_n: float) -> np.ndarray:
         raise ValueError("friction callable returned a negative or non-finite mu on the grid")
     grid = np.empty((2, GRID_N_LOAD, GRID_N_SPEED))
     grid[0] = np.nan
-    grid[1] = mu * load2
+    grid[1] = mu
     return grid
 
 
@@ -499,9 +506,11 @@ def runner_resistance(par, grid, load, speed):
 
     ``par[P_KIND]`` 0: mu0 N; 1: (mu0 + mu1 v) N (eq. 5.8); 2: F.A.S.T. table
     (``friction.table.eval_runner_2d`` on ``grid`` = log ploughing, log shear); 3: a
-    callable sampled on a load x speed grid (bilinear). Ploughing and shear are NaN
-    except for F.A.S.T. Outside the table's load range the resistance at the nearest
-    load is scaled by load / nearest load (constant mu).
+    callable's mu sampled on a load x speed grid (bilinear), times the load. Ploughing
+    and shear are NaN except for F.A.S.T. Outside the table's load range the resistance
+    at the nearest load is scaled by load / nearest load (constant mu); above the table's
+    top speed (50 m/s) the F.A.S.T. forces are those of the top speed, and the callable's
+    mu that of the grid's top speed (both documented in docs/sled.md).
     """
     if load <= 0.0:
         return 0.0, 0.0, 0.0
@@ -526,11 +535,12 @@ def runner_resistance(par, grid, load, speed):
             grid[0],
             grid[1],
             f,
-            speed,
+            min(speed, par[P_FT + 5]),
         )
         scale = load / f
         return (plough + shear) * scale, plough * scale, shear * scale
-    return _bilinear(grid, 1, load, speed, par[P_LOAD_STEP], par[P_SPEED_STEP]), np.nan, np.nan
+    mu = _bilinear(grid, 1, load, speed, par[P_LOAD_STEP], par[P_SPEED_STEP])
+    return mu * load, np.nan, np.nan
 
 
 @numba.njit(cache=True)
@@ -796,10 +806,6 @@ def _step_kernel(sd, energy, xfrc, idx, par, st, trk, grid, rec):
 
 
 # -- driver ----------------------------------------------------------------------------
-class SimulationError(RuntimeError):
-    """MuJoCo reported a warning (the run is not trustworthy) or the state went bad."""
-
-
 def check_warnings(data, time_s: float) -> None:
     """Raise :class:`SimulationError` if MuJoCo counted any warning.
 
@@ -902,6 +908,15 @@ def prepare(config: RunConfig, table_progress=None) -> Prepared:
     assert MODEL_RUNNERS == RUNNERS
     VALID_RANGES["ice_temp_c"].check(config.ice_temp_c)
     VALID_RANGES["entry_speed_m_s"].check(config.entry_speed_m_s)
+    for name in (
+        "v_eps_m_s",
+        "grip_s_m",
+        "grip_max",
+        "lift_alpha_kg_m",
+        "lateral_speed_m_s",
+        "yaw_rate_rad_s",
+    ):
+        VALID_RANGES[name].check(getattr(config, name))
     friction = parse_friction(config.friction)
     if config.record_every < 1:
         raise ValueError(f"record_every = {config.record_every} must be >= 1")

@@ -250,3 +250,24 @@ def test_crest_load_follows_centripetal_expectation():
     assert on_arc.sum() > 50
     assert np.all(load > 0.5 * mass * g)
     np.testing.assert_allclose(load[on_arc], expected[on_arc], rtol=0.02)
+
+
+def test_runner_speed_above_the_friction_table_clamps():
+    """A steep synthetic incline takes the sled past the F.A.S.T. table's 50 m/s: the
+    table's top-speed forces are used (docs/sled.md) instead of an error mid-run."""
+    from sled.simulation import RunConfig, simulate
+
+    result = simulate(RunConfig(track="incline:25:300", entry_speed_m_s=44.0, duration_s=2.5))
+    assert result.columns["speed_m_s"][-1] > 50.0
+    assert np.all(np.isfinite(result.columns["mu_FL"]))
+
+
+@pytest.mark.parametrize(
+    ("field", "value"),
+    [("v_eps_m_s", 0.0), ("grip_s_m", -1.0), ("grip_max", 10.0), ("lift_alpha_kg_m", -0.1)],
+)
+def test_bad_step_parameters_raise_naming_the_range(field, value):
+    from sled.simulation import RunConfig, prepare
+
+    with pytest.raises(ValueError, match="outside the valid range"):
+        prepare(RunConfig(track="incline:6.8", friction="constant:0.005", **{field: value}))
