@@ -45,7 +45,7 @@ def _export(args) -> int:
     from tracks.track import get_track
 
     track = get_track(args.spec, kink_radius_m=args.kink_radius)
-    path = export_mesh(track, args.obj or args.stl)
+    path = export_mesh(track, args.obj or args.stl, file_type="obj" if args.obj else "stl")
     print(f"wrote {path}")
     return 0
 

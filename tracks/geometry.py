@@ -687,14 +687,18 @@ def display_mesh(track: Track, *, arc_piece_m: float = DEFAULT_ARC_PIECE_M):
     return trimesh.Trimesh(vertices=vertices, faces=faces, process=False)
 
 
-def export_mesh(track: Track, path, *, arc_piece_m: float = DEFAULT_ARC_PIECE_M) -> Path:
+def export_mesh(
+    track: Track, path, *, file_type: str | None = None, arc_piece_m: float = DEFAULT_ARC_PIECE_M
+) -> Path:
     """Write the display mesh as OBJ or binary STL, atomically.
 
     Parameters
     ----------
     track : Track
     path : str or Path
-        Output file; the suffix (``.obj`` or ``.stl``) picks the format.
+        Output file.
+    file_type : {"obj", "stl"}, optional
+        Format; default from the suffix of ``path``.
     arc_piece_m : float
         Longest piece on a rounded kink [m].
 
@@ -704,9 +708,16 @@ def export_mesh(track: Track, path, *, arc_piece_m: float = DEFAULT_ARC_PIECE_M)
         The file written.
     """
     path = Path(path)
-    kind = path.suffix.lower().lstrip(".")
+    suffix = path.suffix.lower().lstrip(".")
+    if file_type is not None and suffix and suffix != file_type:
+        raise ValueError(
+            f"{path}: the suffix .{suffix} contradicts the {file_type} format asked for"
+        )
+    kind = file_type or suffix
     if kind not in ("obj", "stl"):
-        raise ValueError(f"{path}: mesh format from the suffix must be .obj or .stl")
+        raise ValueError(
+            f"{path}: mesh format {kind!r} must be obj or stl (give a .obj/.stl suffix)"
+        )
     data = display_mesh(track, arc_piece_m=arc_piece_m).export(file_type=kind)
     if isinstance(data, str):
         data = data.encode()
