@@ -28,6 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from friction.ice import ValidRange
+from tracks.track import RUNNER_GAUGE_M
 
 MJCF_DIR = Path(__file__).resolve().parent / "mjcf"
 
@@ -41,8 +42,9 @@ RUNNER_BODY = {"FL": "front_axle", "FR": "front_axle", "RL": "rear_axle", "RR": 
 #: Standard runner geometry (Poirier 2011, p. 116: "typical for bobsleigh runners").
 DEFAULT_ROCKER_M = 34.0
 DEFAULT_CROSS_RADIUS_M = 4.75e-3
-#: Runner gauge, centre to centre [m]: FIBT rule (assumption, not in the thesis).
-RUNNER_GAUGE_M = 0.67
+#: Runner gauge, centre to centre [m]: ``tracks.track.RUNNER_GAUGE_M`` (0.67 m, FIBT
+#: rule, an assumption), one number with the Ice House grooves' spacing; the MJCF files
+#: place the runners at +-gauge/2 (tests/test_sled_models.py checks it).
 #: Axle distance (front to rear runner spacing) [m]: ``da`` of listing D.2 (p. 197).
 AXLE_DISTANCE_M = 1.69
 

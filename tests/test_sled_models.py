@@ -67,3 +67,19 @@ def test_every_model_compiles_and_steps_10_s_without_warnings(kind):
         mujoco.mj_step(model, data)
     assert not data.warning.number.any()
     assert math.isfinite(data.qpos[0]) and abs(data.qpos[2]) < 1e-3  # still on the floor
+
+
+@pytest.mark.parametrize("kind", ["2man", "training"])
+def test_runners_sit_at_the_gauge_of_the_icehouse_grooves(kind):
+    """One gauge for the sled and the Ice House grooves (0.67 m, FIBT rule, assumption)."""
+    from tracks.track import RUNNER_GAUGE_M
+
+    spec, params = build_sled_spec(kind)
+    model = spec.compile()
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    assert params.gauge_m == RUNNER_GAUGE_M
+    for axle in ("F", "R"):
+        left = data.geom(f"runner_{axle}L").xpos
+        right = data.geom(f"runner_{axle}R").xpos
+        assert abs(left[1] - right[1]) == pytest.approx(RUNNER_GAUGE_M, abs=1e-9)
