@@ -380,6 +380,12 @@ def resolve_alpha(config: RunConfig, params) -> float:
     if config.cda_m2 is not None:
         return drag_constant(rho, VALID_RANGES["cda_m2"].check(config.cda_m2))
     if params.default_alpha_kg_m is not None:
+        if config.air_density_kg_m3 is not None or config.pressure_kpa is not None:
+            raise ValueError(
+                f"the {params.kind} sled's default drag is the measured alpha = "
+                f"{params.default_alpha_kg_m:g} kg/m (p. 126), which an air density does not "
+                "change: give --alpha KG_M or --cda M2 together with the air density"
+            )
         return params.default_alpha_kg_m
     return drag_constant(rho, params.default_cda_m2)
 

@@ -271,3 +271,30 @@ def test_bad_step_parameters_raise_naming_the_range(field, value):
 
     with pytest.raises(ValueError, match="outside the valid range"):
         prepare(RunConfig(track="incline:6.8", friction="constant:0.005", **{field: value}))
+
+
+def test_training_sled_default_alpha_refuses_an_air_density():
+    """The training sled's default drag is the fitted alpha = 0.20 kg/m (p. 126): an air
+    density given without --alpha/--cda would be silently ignored, so it is an error."""
+    from sled.simulation import RunConfig, prepare
+
+    with pytest.raises(ValueError, match=r"alpha = 0\.2 kg/m"):
+        prepare(
+            RunConfig(
+                sled="training",
+                track="oval",
+                entry_speed_m_s=3.0,
+                friction="constant:0.0042",
+                air_density_kg_m3=1.2,
+            )
+        )
+    prepare(
+        RunConfig(
+            sled="training",
+            track="oval",
+            entry_speed_m_s=3.0,
+            friction="constant:0.0042",
+            air_density_kg_m3=1.2,
+            cda_m2=0.34,
+        )
+    )
