@@ -21,12 +21,33 @@ class SimulationError(RuntimeError):
     """MuJoCo reported a warning (the run is not trustworthy) or the state went bad."""
 
 
+def check_warnings(data, time_s: float) -> None:
+    """Raise :class:`SimulationError` if MuJoCo counted any warning.
+
+    Parameters
+    ----------
+    data : mujoco.MjData
+    time_s : float
+        Simulated time to report [s].
+    """
+    import mujoco
+
+    counts = data.warning.number
+    if counts.any():
+        names = [
+            f"{mujoco.mjtWarning(i).name} (x{int(n)}, info {data.warning[i].lastinfo})"
+            for i, n in enumerate(counts)
+            if n
+        ]
+        raise SimulationError(f"MuJoCo warning by t = {time_s:.4f} s: {', '.join(names)}")
+
+
 @dataclass(frozen=True)
 class Event:
     """Something that happened during a run, for the text log of a recording."""
 
     time_s: float
-    kind: str  # "segment" | "kink" | "warning" | "start" | "end"
+    kind: str  # "start" | "segment" | "kink" | "end" (MuJoCo warnings raise instead)
     text: str
 
 
@@ -57,7 +78,8 @@ class RunResult:
     friction_force : ndarray, shape (n, 4, 3)
         Friction force vector applied to each runner [N].
     events : list[Event]
-        Segment entries, kink crossings, warnings.
+        Start, segment entries, kink crossings, end. A MuJoCo warning raises
+        :class:`SimulationError`, so a finished run carries none.
     summary : dict
         The JSON summary (``duration_s``, ``distance_m``, ``exit_speed_m_s`` ...).
     """

@@ -219,8 +219,12 @@ def _run(args) -> int:
         raise ValueError(
             "--compare-radar overlays the radar on a recording: add --rrd PATH or --view"
         )
-    with progress_bar("simulating", enabled=not (args.no_progress or args.json)) as bar:
-        result = simulate(config, progress=bar)
+    show = not (args.no_progress or args.json)
+    with (
+        progress_bar("friction table", enabled=show) as table_bar,
+        progress_bar("simulating", enabled=show) as bar,
+    ):
+        result = simulate(config, progress=bar, table_progress=table_bar)
     if args.csv:
         write_csv(result, args.csv, every=args.csv_every)
     if args.radar_csv:

@@ -42,7 +42,7 @@ import numpy as np
 
 from friction.ice import ValidRange
 from friction.table import eval_runner_2d
-from sled.results import RUNNERS, Event, RunResult, SimulationError
+from sled.results import RUNNERS, Event, RunResult, SimulationError, check_warnings
 from tracks.geometry import CrestContactCorrection
 
 # -- air ---------------------------------------------------------------------------------
@@ -370,11 +370,13 @@ def resolve_air_density(config: RunConfig) -> float:
     return WORLD_CUP_AIR_DENSITY
 
 
-def resolve_alpha(config: RunConfig, params) -> float:
-    """Drag constant of a run [kg/m] (eq. 5.3): alpha, or 1/2 rho CdA, or the sled's default."""
+def resolve_alpha(config: RunConfig, params, rho: float) -> float:
+    """Drag constant of a run [kg/m] (eq. 5.3): alpha, or 1/2 rho CdA, or the sled's default.
+
+    ``rho`` is the run's air density [kg/m^3] (:func:`resolve_air_density`).
+    """
     if config.alpha_kg_m is not None and config.cda_m2 is not None:
         raise ValueError("give either the drag area (CdA) or the drag constant (alpha), not both")
-    rho = resolve_air_density(config)
     if config.alpha_kg_m is not None:
         return VALID_RANGES["alpha_kg_m"].check(config.alpha_kg_m)
     if config.cda_m2 is not None:
@@ -812,27 +814,6 @@ def _step_kernel(sd, energy, xfrc, idx, par, st, trk, grid, rec):
 
 
 # -- driver ----------------------------------------------------------------------------
-def check_warnings(data, time_s: float) -> None:
-    """Raise :class:`SimulationError` if MuJoCo counted any warning.
-
-    Parameters
-    ----------
-    data : mujoco.MjData
-    time_s : float
-        Simulated time to report [s].
-    """
-    import mujoco
-
-    counts = data.warning.number
-    if counts.any():
-        names = [
-            f"{mujoco.mjtWarning(i).name} (x{int(n)}, info {data.warning[i].lastinfo})"
-            for i, n in enumerate(counts)
-            if n
-        ]
-        raise SimulationError(f"MuJoCo warning by t = {time_s:.4f} s: {', '.join(names)}")
-
-
 @dataclass
 class Prepared:
     """A compiled sled + track, ready to run: what :func:`simulate` and the benchmark share."""
@@ -856,7 +837,6 @@ class Prepared:
     qvel0: np.ndarray
     n_steps: int
     body_names: tuple
-    events: list
 
 
 def _track_table(track, spacing_m: float = 0.25) -> np.ndarray:
@@ -928,7 +908,7 @@ def prepare(config: RunConfig, table_progress=None) -> Prepared:
         raise ValueError(f"record_every = {config.record_every} must be >= 1")
     model, params, track = build_model(config)
     rho = resolve_air_density(config)
-    alpha = resolve_alpha(config, params)
+    alpha = resolve_alpha(config, params, rho)
     dt = model.opt.timestep
     duration = (
         VALID_RANGES["duration_s"].check(config.duration_s)
@@ -1032,7 +1012,6 @@ def prepare(config: RunConfig, table_progress=None) -> Prepared:
         qvel0=qvel0,
         n_steps=math.ceil(duration / dt - 1e-9),
         body_names=BODY_NAMES,
-        events=[],
     )
 
 
@@ -1065,14 +1044,16 @@ def _settle(model, config: RunConfig, track, params, start_s: float):
     return data.qpos.copy(), qvel
 
 
-def simulate(config: RunConfig, progress=None) -> RunResult:
+def simulate(config: RunConfig, progress=None, table_progress=None) -> RunResult:
     """Simulate one descent.
 
     Parameters
     ----------
     config : RunConfig
     progress : callable, optional
-        ``progress(n_done, n_total)`` in steps.
+        ``progress(n_done, n_total)`` of the run (in 1/1000).
+    table_progress : callable, optional
+        ``progress(n_done, n_total)`` of building a F.A.S.T. table not yet cached.
 
     Returns
     -------
@@ -1086,7 +1067,7 @@ def simulate(config: RunConfig, progress=None) -> RunResult:
     SimulationError
         MuJoCo reported a warning during the run.
     """
-    prep = prepare(config)
+    prep = prepare(config, table_progress=table_progress)
     rec, n_rows, status, steps = run_prepared(prep, progress=progress)
     return _result(prep, rec[:n_rows], status, steps)
 
@@ -1118,7 +1099,8 @@ def run_prepared(prep: Prepared, progress=None, check_every: int = 1000):
     # MuJoCo's contact rows omit the curvature term on the track's crest discs: add it
     # while the sled is on or next to one (tracks.geometry.CrestContactCorrection).
     crest = prep.crest
-    crest_margin = prep.params.axle_distance_m + 2.0 * prep.params.runner_overhang_m
+    margin = prep.params.axle_distance_m + 2.0 * prep.params.runner_overhang_m
+    crest_windows = crest.windows(margin) if crest.active else ()  # plain floats: hot loop
     status = STATUS_RUNNING
     n_total = prep.n_steps
     k = 0
@@ -1133,7 +1115,7 @@ def run_prepared(prep: Prepared, progress=None, check_every: int = 1000):
             status = kernel(sd, energy, xfrc, idx, par, st, trk, grid, rec)
             if status:
                 break
-            if crest.active and crest.near(st[S_S_NOW], crest_margin):
+            if crest_windows and any(lo <= st[S_S_NOW] <= hi for lo, hi in crest_windows):
                 crest.apply(model, data)
             step2(model, data)
             k += 1

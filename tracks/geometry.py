@@ -624,10 +624,13 @@ class CrestContactCorrection:
         self.active = bool(np.any(self.disc_radius > 0))
         self._res = np.zeros(6)
 
+    def windows(self, margin_m: float) -> tuple[tuple[float, float], ...]:
+        """Along-track ranges [m] of the crests widened by ``margin_m`` on both sides."""
+        return tuple((float(lo) - margin_m, float(hi) + margin_m) for lo, hi in self.s_ranges)
+
     def near(self, s_m: float, margin_m: float) -> bool:
         """Whether along-track position ``s_m`` is within ``margin_m`` of a crest [m]."""
-        r = self.s_ranges
-        return bool(np.any((r[:, 0] - margin_m <= s_m) & (s_m <= r[:, 1] + margin_m)))
+        return any(lo <= s_m <= hi for lo, hi in self.windows(margin_m))
 
     def apply(self, model, data) -> int:
         """Correct ``data.efc_aref`` in place; call after ``mj_step1``. Returns rows changed."""

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sled.results import check_warnings
 from tracks.geometry import DEFAULT_ARC_PIECE_M, CrestContactCorrection, add_track_to_spec
 from tracks.track import Track
 
@@ -63,18 +64,6 @@ class SlideRecord:
     expected_dynamic: np.ndarray
     gap: np.ndarray
     lateral: np.ndarray
-
-
-def _check_warnings(data) -> None:
-    import mujoco
-
-    counts = {
-        mujoco.mjtWarning(i).name: data.warning[i].number
-        for i in range(len(data.warning))
-        if data.warning[i].number
-    }
-    if counts:
-        raise RuntimeError(f"MuJoCo warnings: {counts}")
 
 
 def build_model(track: Track, body: str = "box", *, arc_piece_m: float = DEFAULT_ARC_PIECE_M):
@@ -228,7 +217,7 @@ def slide(
         if crest.active:
             crest.apply(model, data)
         mujoco.mj_step2(model, data)
-        _check_warnings(data)
+        check_warnings(data, data.time)
         total = 0.0
         for i in range(data.ncon):
             mujoco.mj_contactForce(model, data, i, f6)
