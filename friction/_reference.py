@@ -80,6 +80,7 @@ def runner_kernel(
     h_center,
     entry_depth,
     h_initial,
+    clock_initial,
 ):
     """Couette shear force of one runner, as listing D.2 computes it (numba).
 
@@ -190,6 +191,8 @@ def runner_kernel(
         # `if (j >= jlast) z0[j] = z + dz/2` (anomaly c), or first contact only.
         for j in range(max(n_prev if first_contact_z0 else jlast, 0), ysteps):
             z0[j] = z + dz / 2.0
+            if k == 1 and j < clock_initial.shape[0]:
+                z0[j] += clock_initial[j]
         for j in range(ysteps):
             h[j] += melt / h[j] + condb + cond_fs / math.sqrt(z0[j] - z)
         # `sc` as the first loop leaves it: the outermost strip's (anomaly b).
@@ -294,6 +297,7 @@ def solve_runner(
     dy: float = DY_M,
     squeeze: bool = True,
     initial_melt_m: np.ndarray | None = None,
+    initial_clock_m: np.ndarray | None = None,
 ) -> ReferenceRun:
     """Run the listing port for one runner and return the shear force with diagnostics.
 
@@ -310,6 +314,10 @@ def solve_runner(
     initial_melt_m : ndarray, optional
         Initial h [m] of strips 0, 1, ... (the others start at qll): the rear runner of
         F.A.S.T. 3.1b (:func:`solve_groove`). Default: every strip at qll.
+    initial_clock_m : ndarray, optional
+        Distance [m] over which the conduction clock of strips 0, 1, ... has already run
+        at the leading edge (``clock_initial`` of :func:`runner_kernel`). Default: the
+        listing's, every clock starts at the strip's first contact.
 
     Notes
     -----
@@ -325,6 +333,7 @@ def solve_runner(
     zsteps = math.floor(p.contact_length_m / dz)
     h_center = np.full(max(zsteps - 1, 0), np.nan)
     h_initial = np.empty(0) if initial_melt_m is None else np.asarray(initial_melt_m, float)
+    clock = np.empty(0) if initial_clock_m is None else np.asarray(initial_clock_m, float)
     shear_listing, shear_own, h_tail, hlast_min, n_max, narrow, distance = runner_kernel(
         p.speed_m_s,
         p.ice_temp_c,
@@ -347,6 +356,7 @@ def solve_runner(
         h_center,
         p.entry_penetration_m,
         h_initial,
+        clock,
     )
     # The listing's one-off `shear_force = visc*v*sc*dz / h[0]` with sc = dy, h[0] = qll.
     initial = ice.VISCOSITY_WATER * p.speed_m_s * dy * dz / p.qll_m
@@ -376,14 +386,19 @@ def solve_runner(
     )
 
 
-def shear_force_n(problem: ShearProblem, corrections: frozenset[str]) -> float:
-    """Couette shear force of one runner by the listing port on the thesis grid [N].
+def shear_force_n(
+    problem: ShearProblem, corrections: frozenset[str], *, dz: float = DZ_M, dy: float = DY_M
+) -> float:
+    """Couette shear force of one runner by the listing port [N].
+
+    ``dz``, ``dy``: grid steps [m], default the thesis grid (``fast.sled_mu``'s
+    ``solver_options`` pass them for grid studies).
 
     Notes
     -----
     Poirier (2011), eq. 4.21, p. 87; listing D.2, pp. 202-208.
     """
-    return solve_runner(problem, corrections).shear_force_n
+    return solve_runner(problem, corrections, dz=dz, dy=dy).shear_force_n
 
 
 @dataclass(frozen=True)
@@ -411,6 +426,7 @@ def solve_groove(
     *,
     dz: float = DZ_M,
     dy: float = DY_M,
+    groove_clock: str = "restart",
 ) -> GrooveRun:
     """Run the listing port for a 3.1b sled: the rear runner in the front runner's groove.
 
@@ -426,6 +442,10 @@ def solve_groove(
         Axle spacing / speed [s]: the refreeze time between the runners.
     dz, dy : float
         Grid steps [m]; default the thesis grid.
+    groove_clock : str
+        A key of :data:`friction.fast.GROOVE_CLOCKS`: ``"restart"`` (the listing's
+        ``jlast = 0``) or ``"continue"`` (each groove strip's clock goes on from its first
+        contact under the front runner, through the gap).
 
     Notes
     -----
@@ -436,8 +456,9 @@ def solve_groove(
     the rear loop runs over l_sr with ``d = dmax + ...`` (p. 205), so every strip within
     y_max enters at the leading edge (``jlast = 0``: z0 set there), the others as in 3.2b.
     """
-    from friction.fast import groove_melt
+    from friction.fast import check_groove_clock, groove_melt
 
+    check_groove_clock(groove_clock)
     f = solve_runner(front, corrections, dz=dz, dy=dy)
     melt = groove_melt(
         f.y_m,
@@ -447,12 +468,22 @@ def solve_groove(
         gap_time_s,
         front,
     )
-    r = solve_runner(rear, corrections, dz=dz, dy=dy, initial_melt_m=melt.rear_initial_m)
+    clock = None
+    if groove_clock == "continue":
+        # time under the front runner plus the gap, as distances (time x v)
+        clock = f.contact_distance_m + gap_time_s * front.speed_m_s
+    r = solve_runner(
+        rear, corrections, dz=dz, dy=dy, initial_melt_m=melt.rear_initial_m, initial_clock_m=clock
+    )
     return GrooveRun(front=f, rear=r, melt=melt)
 
 
-def groove_shear_force_n(front, rear, corrections, gap_time_s):
+def groove_shear_force_n(
+    front, rear, corrections, gap_time_s, *, dz=DZ_M, dy=DY_M, groove_clock="restart"
+):
     """Shear force of the front and of the rear runner of a 3.1b sled [N], and the groove.
+
+    Keywords as :func:`solve_groove` (``fast.sled_mu``'s ``solver_options``).
 
     Returns
     -------
@@ -463,5 +494,7 @@ def groove_shear_force_n(front, rear, corrections, gap_time_s):
     -----
     Poirier (2011), pp. 80-86; listing D.2, pp. 199-207 (see :func:`solve_groove`).
     """
-    run = solve_groove(front, rear, corrections, gap_time_s)
+    run = solve_groove(
+        front, rear, corrections, gap_time_s, dz=dz, dy=dy, groove_clock=groove_clock
+    )
     return run.front.shear_force_n, run.rear.shear_force_n, run.melt

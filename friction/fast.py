@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -77,6 +77,30 @@ CORRECTIONS: dict[str, str] = {
     "drop_initial_shear": (
         "(g) the listing adds a one-off shear term visc v dy dz / h[0] before the z loop; drop it"
     ),
+}
+
+#: Readings of the fast-conduction clock of the groove strips under the 3.1b rear runner
+#: (docs/fast31b.md, "The 3.5 % of p. 103"). The thesis does not print its 3.1b refreeze
+#: code; the default follows the printed rear-runner loop.
+GROOVE_CLOCKS: dict[str, str] = {
+    "restart": (
+        "the listing: the rear runner's loop starts with `jlast = 0` (p. 205), so every "
+        "groove strip's conduction clock restarts at the rear runner's leading edge, as on "
+        "fresh ice (default)"
+    ),
+    "continue": (
+        "the groove's surface stays at the melting point from the strip's first contact "
+        "under the front runner through the gap, as the refreeze estimate assumes, so the "
+        "clock runs on (reference solver only)"
+    ),
+}
+
+#: Keyword options each shear solver takes through ``solver_options`` (grid studies):
+#: the reference solver's grid steps dz, dy [m] and 3.1b groove clock, the fast solver's
+#: :class:`friction._continuum.Resolution`.
+SOLVER_OPTIONS: dict[str, tuple[str, ...]] = {
+    "fast": ("resolution",),
+    "reference": ("dz", "dy", "groove_clock"),
 }
 
 #: The thesis' standard case (listing D.2, pp. 195-197).
@@ -338,6 +362,41 @@ def check_corrections(corrections: Iterable[str]) -> tuple[str, ...]:
     return names
 
 
+def check_groove_clock(groove_clock: str) -> str:
+    """Return ``groove_clock`` if it is a key of :data:`GROOVE_CLOCKS`; else ``ValueError``."""
+    if groove_clock not in GROOVE_CLOCKS:
+        raise ValueError(
+            f"unknown groove clock {groove_clock!r}; valid: {', '.join(GROOVE_CLOCKS)}"
+        )
+    return groove_clock
+
+
+def check_solver_options(
+    solver: str, solver_options: Mapping | None, variant: str = "3.2b"
+) -> dict:
+    """Validate the keyword options of a shear solver (:data:`SOLVER_OPTIONS`).
+
+    Raises
+    ------
+    ValueError
+        For an unknown solver, an option that solver does not take, or ``groove_clock``
+        with a variant other than 3.1b.
+    """
+    _solver_module(solver)
+    options = dict(solver_options or {})
+    unknown = sorted(set(options) - set(SOLVER_OPTIONS[solver]))
+    if unknown:
+        raise ValueError(
+            f"solver {solver!r} takes no option(s) {', '.join(unknown)}; valid: "
+            f"{', '.join(SOLVER_OPTIONS[solver])}"
+        )
+    if "groove_clock" in options:
+        if variant != "3.1b":
+            raise ValueError("solver option groove_clock applies to variant 3.1b only")
+        check_groove_clock(options["groove_clock"])
+    return options
+
+
 def shear_problem(
     normal_load_n: float,
     speed_m_s: float,
@@ -574,6 +633,7 @@ def runner_resistance(
     solver: str = "fast",
     corrections: Iterable[str] = (),
     conditions: IceConditions = IceConditions(),
+    solver_options: Mapping | None = None,
 ) -> RunnerResult:
     """Resistance of one runner sliding on flat ice (F.A.S.T. 3.0b).
 
@@ -595,6 +655,9 @@ def runner_resistance(
         Names from :data:`CORRECTIONS`; default none (the listing as published).
     conditions : IceConditions
         Thermal boundary conditions (listing defaults).
+    solver_options : mapping, optional
+        Keyword options of the solver (:data:`SOLVER_OPTIONS`), e.g. ``{"dz": 2e-6}``
+        for a grid study with the reference solver. Default: none.
 
     Returns
     -------
@@ -605,10 +668,11 @@ def runner_resistance(
     Poirier (2011), section 4.2, eqs. 4.2-4.41; listing D.2, pp. 188-208.
     """
     names = check_corrections(corrections)
+    options = check_solver_options(solver, solver_options)
     problem = shear_problem(
         normal_load_n, speed_m_s, ice_temp_c, rocker_m, cross_radius_m, conditions
     )
-    shear = _shear_solver(solver)(problem, frozenset(names))
+    shear = _shear_solver(solver)(problem, frozenset(names), **options)
     return _runner_result(normal_load_n, problem, plough_force_n(problem), shear, solver, names)
 
 
@@ -630,6 +694,7 @@ def sled_mu(
     conditions: IceConditions = IceConditions(),
     variant: str = "3.2b",
     axle_spacing_m: float = STANDARD_AXLE_SPACING_M,
+    solver_options: Mapping | None = None,
 ) -> SledResult:
     """Coefficient of friction of a sled with one front and one rear runner (F.A.S.T. 3.2b/3.1b).
 
@@ -652,6 +717,10 @@ def sled_mu(
     axle_spacing_m : float
         Distance the groove's melt layer travels between the runners [m], > 0 (3.1b
         only; default 1.69 m, listing ``da``).
+    solver_options : mapping, optional
+        Keyword options of the solver (:data:`SOLVER_OPTIONS`): for the reference solver
+        ``dz``, ``dy`` [m] and, for 3.1b, ``groove_clock`` (:data:`GROOVE_CLOCKS`); for
+        the fast solver ``resolution``. Default: none (thesis grid, listing behaviour).
 
     Returns
     -------
@@ -671,16 +740,16 @@ def sled_mu(
     front = standard_load_n(STANDARD_FRONT_MASS_KG) if front_load_n is None else front_load_n
     rear = standard_load_n(STANDARD_REAR_MASS_KG) if rear_load_n is None else rear_load_n
     names = check_corrections(corrections)
+    options = check_solver_options(solver, solver_options, variant)
     if variant == "3.1b":
         return _groove_sled(
             front, rear, speed_m_s, ice_temp_c, rocker_m, cross_radius_m,
-            solver, names, conditions, axle_spacing_m,
+            solver, names, conditions, axle_spacing_m, options,
         )  # fmt: skip
-    kwargs = dict(solver=solver, corrections=names, conditions=conditions)
+    kwargs = dict(solver=solver, corrections=names, conditions=conditions, solver_options=options)
     # Validate both runners before the (possibly slow) solves.
     for load in (front, rear):
         shear_problem(load, speed_m_s, ice_temp_c, rocker_m, cross_radius_m, conditions)
-    _shear_solver(solver)
     return SledResult(
         front=runner_resistance(front, speed_m_s, ice_temp_c, rocker_m, cross_radius_m, **kwargs),
         rear=runner_resistance(rear, speed_m_s, ice_temp_c, rocker_m, cross_radius_m, **kwargs),
@@ -689,14 +758,15 @@ def sled_mu(
 
 def _groove_sled(
     front_load_n, rear_load_n, speed_m_s, ice_temp_c, rocker_m, cross_radius_m,
-    solver, names, conditions, axle_spacing_m,
+    solver, names, conditions, axle_spacing_m, options,
 ) -> SledResult:  # fmt: skip
     """F.A.S.T. 3.1b: front runner on flat ice, rear runner in its groove (see sled_mu)."""
     spacing = ice.positive("axle spacing", axle_spacing_m, "m")
     front = shear_problem(front_load_n, speed_m_s, ice_temp_c, rocker_m, cross_radius_m, conditions)
     rear = groove_problem(front, rear_load_n)
     solve = _groove_solver(solver)
-    shear_front, shear_rear, melt = solve(front, rear, frozenset(names), spacing / front.speed_m_s)
+    gap_time_s = spacing / front.speed_m_s
+    shear_front, shear_rear, melt = solve(front, rear, frozenset(names), gap_time_s, **options)
     # eq. 4.15: only the rear runner's cross-section a_r ploughs; the front runner
     # ploughs a_f of it first (eq. 4.18), the rear runner the rest.
     plough_front = plough_force_n(front)

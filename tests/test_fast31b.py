@@ -214,8 +214,8 @@ def test_cold_ice_3_1b_and_3_2b_very_similar():
     strict=True,
     reason=(
         "p. 103: 3.1b 'about 3.5 % less, on average' than 3.2b for v > 10 m/s. The listing's "
-        "3.1b block as printed gives +1.4..+2.1 % at -6..-14 C (docs/fast31b.md, "
-        "'Deviation')"
+        "3.1b block as printed gives +1.4..+2.1 % at -6..-14 C, and no reading tried "
+        "reproduces it (docs/fast31b.md, 'The 3.5 % of p. 103'; scripts/fast31b_readings.py)"
     ),
 )
 def test_published_3_5_percent_below_3_2b():
@@ -223,6 +223,118 @@ def test_published_3_5_percent_below_3_2b():
     # percentage points of the published -3.5 % (the figure's reading precision).
     rel = np.concatenate([_relative(t, SPORT_SPEEDS) for t in COLD_TEMPS])
     assert rel.mean() == pytest.approx(-0.035, abs=0.015)
+
+
+@pytest.mark.slow
+def test_no_reading_reproduces_the_3_5_percent():
+    # docs/fast31b.md, "The 3.5 % of p. 103": the readings of the table, recorded at 11,
+    # 26, 41 m/s and -6, -10, -14 C (reference solver; numba is deterministic, so the
+    # recorded means hold to 0.01 points). Published: "about 3.5 %" less (p. 103), read
+    # as -3.5 +- 1.5 points as the strict xfail above.
+    speeds, temps = (11.0, 26.0, 41.0), COLD_TEMPS
+
+    def mean_relative(options31, options32):
+        return np.mean([
+            fast.sled_mu(t, v, variant="3.1b", solver="reference", solver_options=options31).mu
+            / fast.sled_mu(t, v, solver="reference", solver_options=options32).mu - 1.0
+            for t in temps for v in speeds
+        ])  # fmt: skip
+
+    published = pytest.approx(-0.035, abs=0.015)
+    # The printed lines (groove clock restart) on the thesis grid: +1.48 %.
+    restart = mean_relative({}, {})
+    assert restart == pytest.approx(0.01479, abs=1e-4)
+    assert restart != published
+    # The clock running on through the gap: -7.03 %, -1.1 % to -16.3 % point by point.
+    cont = mean_relative({"groove_clock": "continue"}, {})
+    assert cont == pytest.approx(-0.0703, abs=1e-4)
+    assert cont != published
+    # dz = 4 um gives the published number (-3.86 %) ...
+    coarse = {"dz": 4e-6}
+    assert mean_relative(coarse, coarse) == published
+    # ... but there 3.2b's least friction at 31 m/s is at -0.7 C, not p. 109's -10 C (+-3 C,
+    # the window tests/test_fast_reference.py grants the thesis grid, which gives -8.8 C).
+    cold = (-2.0, -4.0, -6.0, -8.0, -10.0)
+    mus = [fast.sled_mu(t, 31.0, solver="reference", solver_options=coarse).mu for t in cold]
+    assert int(np.argmin(mus)) == 0  # no interior minimum: the warmest ice is the fastest
+
+
+def test_groove_clock_continue_runs_the_clock_on():
+    # GROOVE_CLOCKS "continue": each groove strip's conduction clock at the rear runner's
+    # tail has run for its time under the front runner, the gap and the rear contact;
+    # "restart" (the listing's jlast = 0) only for the rear contact. Exact bookkeeping
+    # (float rounding of ~2 m sums: rtol 1e-12) for every groove strip but the outermost,
+    # which anomaly (c) resets at the second step. A coarse grid (16x cheaper than the
+    # thesis grid) does not change the bookkeeping.
+    from friction import _reference
+
+    front, rear = _problems(-10.0, 26.0)
+    gap = fast.STANDARD_AXLE_SPACING_M / 26.0
+    grid = {"dz": 4e-6, "dy": 4e-7}
+    restart = _reference.solve_groove(front, rear, frozenset(), gap, **grid)
+    cont = _reference.solve_groove(front, rear, frozenset(), gap, groove_clock="continue", **grid)
+    n = len(restart.front.contact_distance_m) - 1
+    extra = cont.rear.contact_distance_m[:n] - restart.rear.contact_distance_m[:n]
+    expected = restart.front.contact_distance_m[:n] + fast.STANDARD_AXLE_SPACING_M
+    np.testing.assert_allclose(extra, expected, rtol=1e-12)
+    # Older ice conducts less heat away: a thicker melt layer and less shear, same front.
+    assert cont.front.shear_force_n == restart.front.shear_force_n
+    assert cont.rear.shear_force_n < restart.rear.shear_force_n
+
+
+def test_solver_options_are_validated():
+    with pytest.raises(ValueError, match=r"'fast' takes no option.*dz"):
+        fast.sled_mu(-6.0, 20.0, solver_options={"dz": 1e-6})
+    with pytest.raises(ValueError, match=r"groove_clock applies to variant 3\.1b only"):
+        fast.sled_mu(-6.0, 20.0, solver="reference", solver_options={"groove_clock": "continue"})
+    with pytest.raises(ValueError, match="unknown groove clock 'later'; valid: restart, continue"):
+        fast.sled_mu(-6.0, 20.0, variant="3.1b", solver="reference",
+                     solver_options={"groove_clock": "later"})  # fmt: skip
+    with pytest.raises(ValueError, match=r"dz = -1(\.0)? m must be finite and > 0"):
+        fast.sled_mu(-6.0, 20.0, solver="reference", solver_options={"dz": -1.0})
+
+
+def test_fast_solver_resolution_option_is_passed_through():
+    # The fast solver's Resolution through solver_options: doubling it moves 3.1b mu by
+    # < 2e-4 relative (the convergence measured in docs/fast31b.md), and it is not ignored.
+    res = _continuum.DEFAULT_RESOLUTION.scaled(2.0)
+    base = fast.sled_mu(-6.0, 20.0, variant="3.1b").mu
+    fine = fast.sled_mu(-6.0, 20.0, variant="3.1b", solver_options={"resolution": res}).mu
+    assert fine != base
+    assert fine == pytest.approx(base, rel=2e-4)
+
+
+def _readings_module():
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[1] / "scripts" / "fast31b_readings.py"
+    spec = importlib.util.spec_from_file_location("fast31b_readings", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_readings_script_table_csv_and_plot(tmp_path, capsys):
+    # The fast readings only (the reference ones take ~10 s per point); the CSV read back
+    # gives the same table.
+    mod = _readings_module()
+    argv = ["--readings", "fast", "fast no refreeze", "--temps", "-2", "-6", "--speeds", "11",
+            "41", "--out", str(tmp_path)]  # fmt: skip
+    assert mod.main(argv) == 0
+    table = capsys.readouterr().out
+    assert "| fast | " in table and "| fast no refreeze | " in table and "p. 103" in table
+    rows = mod.from_csv(tmp_path / "fast31b_readings.csv")
+    assert len(rows) == 2 * 2 * 2
+    fast_minus6_41 = next(
+        r for r in rows if r["reading"] == "fast" and r["ice_temp_c"] == -6 and r["speed_m_s"] == 41
+    )
+    pair = _pair(-6.0, 41.0)
+    assert fast_minus6_41["relative"] == pytest.approx(pair[0].mu / pair[1].mu - 1, rel=1e-8)
+    assert mod.summary(rows) in table
+    assert (tmp_path / "fast31b_readings.png").stat().st_size > 0
+    with pytest.raises(ValueError, match="unknown reading"):
+        mod.measure([-6.0], [20.0], ["fastest"])
 
 
 # --------------------------------------------------------------------------------------
