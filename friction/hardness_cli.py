@@ -113,6 +113,8 @@ def _plot(path: str, names: list[str], results) -> None:
     import matplotlib.pyplot as plt
     import numpy as np
 
+    from sled.fileio import save_figure
+
     target = Path(path)
     fig, ax = plt.subplots(figsize=(6, 4.5))
     for name, r in zip(names, results, strict=True):
@@ -131,16 +133,4 @@ def _plot(path: str, names: list[str], results) -> None:
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     fig.tight_layout()
-    save_figure(fig, target)
-
-
-def save_figure(fig, path) -> None:
-    """Write a matplotlib figure atomically and close it."""
-    import matplotlib.pyplot as plt
-
-    from sled.fileio import save_figure as save_atomically
-
-    try:
-        save_atomically(fig, path)
-    finally:
-        plt.close(fig)
+    save_figure(fig, target, close=True)

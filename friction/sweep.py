@@ -431,8 +431,9 @@ CURVES_KEY = "sled:curves"
 
 
 def _save(fig, path: Path, curves: dict) -> Path:
-    """Save a figure atomically, with the plotted data as JSON in the PNG's metadata."""
-    save_figure(fig, path, format="png", dpi=110, metadata={CURVES_KEY: json.dumps(curves)})
+    """Save a figure atomically, with the plotted data as JSON in the PNG's metadata; close it."""
+    metadata = {CURVES_KEY: json.dumps(curves)}
+    save_figure(fig, path, close=True, format="png", dpi=110, metadata=metadata)
     return Path(path)
 
 
@@ -500,7 +501,6 @@ def plot_mu_curves(table: SweepTable, out_dir, *, title: str = "", stem: str = "
         name = stem if len(groups) == 1 else f"{stem}_{_slug(group)}"
         curves = {"title": full_title, "x": speeds, "series": series}
         paths.append(_save(fig, Path(out_dir) / f"{name}.png", curves))
-        plt.close(fig)
     return paths
 
 
@@ -561,7 +561,6 @@ def plot_relative_change(
                 "value": value,
             }
             paths.append(_save(fig, Path(out_dir) / f"{name}.png", curves))
-            plt.close(fig)
     return paths
 
 

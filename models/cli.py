@@ -161,7 +161,7 @@ def _plot_gauge(path, label, runner, z, g, rocker, a) -> None:
     import matplotlib.pyplot as plt
     import numpy as np
 
-    from friction.hardness_cli import save_figure  # closes the figure too
+    from sled.fileio import save_figure
 
     fine = np.linspace(*runner.span_m, 801)
     fig, axes = plt.subplots(3, 1, figsize=(7, 8), sharex=True)
@@ -177,7 +177,7 @@ def _plot_gauge(path, label, runner, z, g, rocker, a) -> None:
     for ax in axes:
         ax.grid(alpha=0.3)
     fig.tight_layout()
-    save_figure(fig, path)
+    save_figure(fig, path, close=True)
 
 
 def _parse_widths(text: str):

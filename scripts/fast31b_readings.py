@@ -149,8 +149,7 @@ def plot(rows: list[dict], path: Path) -> None:
     np.atleast_1d(axes)[0].set_ylabel("mu(3.1b) / mu(3.2b) - 1 [%]")
     np.atleast_1d(axes)[-1].legend(fontsize=7)
     fig.tight_layout()
-    save_figure(fig, path, dpi=120)
-    plt.close(fig)
+    save_figure(fig, path, close=True, dpi=120)
 
 
 def main(argv=None) -> int:

@@ -62,8 +62,7 @@ def plot(out: Path, corrections=()) -> list[Path]:
         ax.legend(title="ice surface", fontsize=8)
         fig.tight_layout()
         path = out / name
-        save_figure(fig, path, dpi=120)
-        plt.close(fig)
+        save_figure(fig, path, close=True, dpi=120)
         written.append(path)
     return written
 

@@ -80,9 +80,18 @@ def write_text(path: str | os.PathLike, text: str) -> None:
         tmp.write_text(text, encoding="utf-8")
 
 
-def save_figure(fig, path: str | os.PathLike, **savefig_kwargs) -> None:
-    """Save a matplotlib figure to ``path`` atomically (format from the suffix)."""
+def save_figure(fig, path: str | os.PathLike, *, close: bool = False, **savefig_kwargs) -> None:
+    """Save a matplotlib figure to ``path`` atomically (format from the suffix).
+
+    ``close``: also close the figure (pyplot), whether or not the save succeeds.
+    """
     target = Path(path)
     fmt = savefig_kwargs.pop("format", target.suffix.lstrip(".") or "png")
-    with atomic_path(target) as tmp:
-        fig.savefig(tmp, format=fmt, **savefig_kwargs)
+    try:
+        with atomic_path(target) as tmp:
+            fig.savefig(tmp, format=fmt, **savefig_kwargs)
+    finally:
+        if close:
+            import matplotlib.pyplot as plt
+
+            plt.close(fig)

@@ -1265,5 +1265,4 @@ def plot_analysis(analysis: RadarAnalysis, path: str | os.PathLike) -> None:
     right.set_title("eq. 5.9 (fig. 5.11)")
     right.legend(fontsize=7)
     path = Path(path)
-    save_figure(fig, path)
-    plt.close(fig)
+    save_figure(fig, path, close=True)

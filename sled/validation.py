@@ -1231,14 +1231,15 @@ def write_figures(validation: Validation, folder) -> list[Path]:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    from sled.fileio import save_figure
+
     folder = Path(folder)
     a = validation.analyses
     paths = []
 
     def save(fig, name):
         path = folder / name
-        fig.savefig(path, dpi=110)
-        plt.close(fig)
+        save_figure(fig, path, close=True, dpi=110)
         paths.append(path)
 
     fig, ax = plt.subplots(figsize=(6.5, 4.5), constrained_layout=True)

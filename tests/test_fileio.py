@@ -44,8 +44,25 @@ def test_save_figure_writes_png(tmp_path):
     fig, ax = plt.subplots()
     ax.plot([0, 1], [0, 1])
     save_figure(fig, tmp_path / "f.png")
+    assert plt.fignum_exists(fig.number)  # left open unless asked
     plt.close(fig)
     assert (tmp_path / "f.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_save_figure_close_closes_even_on_failure(tmp_path):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, _ = plt.subplots()
+    save_figure(fig, tmp_path / "g.png", close=True)
+    assert not plt.fignum_exists(fig.number)
+    fig, _ = plt.subplots()
+    with pytest.raises(ValueError):
+        save_figure(fig, tmp_path / "h.nosuchformat", close=True)
+    assert not plt.fignum_exists(fig.number)
+    assert not (tmp_path / "h.nosuchformat").exists()
 
 
 def test_atomic_directory_replaces_only_when_complete(tmp_path):
