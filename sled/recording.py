@@ -59,7 +59,7 @@ APP_ID = "bobsled"
 
 #: Default logging period [s]: rows are logged at about 200 Hz (every 5th row of a run
 #: recorded every 1 ms step). 200 Hz is 3x the viewer's 60 fps playback and keeps a
-#: recorded run within 20 % of an unrecorded one (``scripts/bench_sim.py``); pass
+#: recorded run within 20 % of an unrecorded one (``sled bench``, ``sled.bench``); pass
 #: ``log_every=1`` to log every row (the CSV's rate) at about 3x the recording cost.
 DEFAULT_LOG_PERIOD_S = 0.005
 

@@ -250,22 +250,16 @@ def _run(args) -> int:
 
 
 def _bench(args) -> int:
-    import importlib.util
-    from pathlib import Path
-
+    from sled import bench
     from sled.cli_common import print_json
 
-    path = Path(__file__).resolve().parent.parent / "scripts" / "bench_sim.py"
-    spec = importlib.util.spec_from_file_location("bench_sim", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    report = module.bench(args.steps)
+    report = bench.bench(args.steps)
     if not args.no_recording:
-        report.update(module.bench_recording())
+        report.update(bench.bench_recording())
     if args.json:
         print_json(report)
     else:
-        print(module.format_report(report))
+        print(bench.format_report(report))
     return 0
 
 

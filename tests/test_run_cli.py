@@ -96,3 +96,13 @@ def test_runner_profile_sets_each_axle_rocker():
     front, rear = axle_rockers(RunConfig(runner="lg"), params, weight)
     assert 38.0 < rear < front < 48.0
     assert axle_rockers(RunConfig(), params, weight) == (params.rocker_m, params.rocker_m)
+
+
+def test_bench_json_keys(capsys):
+    # `sled bench` imports its measurements from the package (sled.bench), so it works
+    # in a non-editable install too. Timings are machine-dependent: only keys and types.
+    assert main(["bench", "--steps", "200", "--no-recording", "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    for key in ("bare_steps_per_s", "full_steps_per_s", "ratio", "realtime_factor"):
+        assert report[key] > 0
+    assert isinstance(report["meets_targets"], bool)
