@@ -81,6 +81,7 @@ def runner_kernel(
     entry_depth,
     h_initial,
     clock_initial,
+    ice_conduction_scale,
 ):
     """Couette shear force of one runner, as listing D.2 computes it (numba).
 
@@ -120,6 +121,15 @@ def runner_kernel(
         Initial h [m] of the first strips (strip j gets ``h_initial[j]``, the others
         qll): empty on flat ice; the front runner's exit melt layer after refreeze for
         the rear runner of 3.1b (the listing keeps ``h`` between the two loops, p. 205).
+    clock_initial : ndarray
+        Distance [m] over which the conduction clock of strip j has already run when it
+        enters at the leading edge (added to the z0 the listing sets at the first step;
+        the other strips 0): empty as in the listing, which restarts every clock
+        (``jlast = 0``, p. 205); the 3.1b groove clocks of :func:`solve_groove`.
+    ice_conduction_scale : ndarray
+        Factor on the fast conduction into the ice (eq. 4.25) of strip j (the others 1):
+        empty as in the listing; the 3.1b groove clock ``"cooled"`` of
+        :func:`solve_groove`, where the refrozen groove is still warmer than T_i.
 
     Returns
     -------
@@ -168,7 +178,9 @@ def runner_kernel(
         / (rho_w * l_f)
         * math.sqrt(ice.RHO_STEEL * ice.C_STEEL * ice.K_STEEL / (v * pi))
     )
-    cond_fs = condf + conds  # / sqrt(z0[j] - z)
+    # Per strip: condf * scale + conds, / sqrt(z0[j] - z)
+    cond_fs = np.full(ny, condf + conds)
+    cond_fs[: ice_conduction_scale.shape[0]] = condf * ice_conduction_scale + conds
     sq_coeff = -dz * hardness / 4.0 / visc / v / r / r
     sum_listing = 0.0  # sum over steps of sc_last * sum_j 1/h[j]
     sum_own = 0.0  # sum over steps and strips of sc_j / h[j]
@@ -194,7 +206,7 @@ def runner_kernel(
             if k == 1 and j < clock_initial.shape[0]:
                 z0[j] += clock_initial[j]
         for j in range(ysteps):
-            h[j] += melt / h[j] + condb + cond_fs / math.sqrt(z0[j] - z)
+            h[j] += melt / h[j] + condb + cond_fs[j] / math.sqrt(z0[j] - z)
         # `sc` as the first loop leaves it: the outermost strip's (anomaly b).
         sc = sc_own[ysteps - 1] if ysteps > 0 else dy
         jlast = ysteps - 1
@@ -298,6 +310,7 @@ def solve_runner(
     squeeze: bool = True,
     initial_melt_m: np.ndarray | None = None,
     initial_clock_m: np.ndarray | None = None,
+    ice_conduction_scale: np.ndarray | None = None,
 ) -> ReferenceRun:
     """Run the listing port for one runner and return the shear force with diagnostics.
 
@@ -318,6 +331,9 @@ def solve_runner(
         Distance [m] over which the conduction clock of strips 0, 1, ... has already run
         at the leading edge (``clock_initial`` of :func:`runner_kernel`). Default: the
         listing's, every clock starts at the strip's first contact.
+    ice_conduction_scale : ndarray, optional
+        Factor on the fast conduction into the ice of strips 0, 1, ... (the kernel's
+        ``ice_conduction_scale``). Default: 1, the listing.
 
     Notes
     -----
@@ -334,6 +350,7 @@ def solve_runner(
     h_center = np.full(max(zsteps - 1, 0), np.nan)
     h_initial = np.empty(0) if initial_melt_m is None else np.asarray(initial_melt_m, float)
     clock = np.empty(0) if initial_clock_m is None else np.asarray(initial_clock_m, float)
+    scale = np.empty(0) if ice_conduction_scale is None else np.asarray(ice_conduction_scale, float)
     shear_listing, shear_own, h_tail, hlast_min, n_max, narrow, distance = runner_kernel(
         p.speed_m_s,
         p.ice_temp_c,
@@ -357,6 +374,7 @@ def solve_runner(
         p.entry_penetration_m,
         h_initial,
         clock,
+        scale,
     )
     # The listing's one-off `shear_force = visc*v*sc*dz / h[0]` with sc = dy, h[0] = qll.
     initial = ice.VISCOSITY_WATER * p.speed_m_s * dy * dz / p.qll_m
@@ -444,8 +462,11 @@ def solve_groove(
         Grid steps [m]; default the thesis grid.
     groove_clock : str
         A key of :data:`friction.fast.GROOVE_CLOCKS`: ``"restart"`` (the listing's
-        ``jlast = 0``) or ``"continue"`` (each groove strip's clock goes on from its first
-        contact under the front runner, through the gap).
+        ``jlast = 0``), ``"continue"`` (each groove strip's clock goes on from its first
+        contact under the front runner, through the gap) or ``"cooled"`` (``continue``
+        where the layer survives; where it refreezes, a fresh clock with the fast
+        conduction into the ice scaled by 1 - :func:`friction.fast.groove_surface_excess`
+        of the time at T_m and the time since the layer refroze).
 
     Notes
     -----
@@ -456,7 +477,12 @@ def solve_groove(
     the rear loop runs over l_sr with ``d = dmax + ...`` (p. 205), so every strip within
     y_max enters at the leading edge (``jlast = 0``: z0 set there), the others as in 3.2b.
     """
-    from friction.fast import check_groove_clock, groove_melt
+    from friction.fast import (
+        check_groove_clock,
+        groove_melt,
+        groove_surface_excess,
+        refreeze_time_s,
+    )
 
     check_groove_clock(groove_clock)
     f = solve_runner(front, corrections, dz=dz, dy=dy)
@@ -468,13 +494,24 @@ def solve_groove(
         gap_time_s,
         front,
     )
-    clock = None
+    clock = scale = None
+    # time under the front runner plus the gap, as distances (time x v)
+    continued = f.contact_distance_m + gap_time_s * front.speed_m_s
     if groove_clock == "continue":
-        # time under the front runner plus the gap, as distances (time x v)
-        clock = f.contact_distance_m + gap_time_s * front.speed_m_s
+        clock = continued
+    elif groove_clock == "cooled":
+        t1 = melt.contact_time_s
+        t_frozen = refreeze_time_s(t1, melt.front_exit_m - melt.qll_m, front)
+        refrozen = t_frozen < gap_time_s
+        clock = np.where(refrozen, 0.0, continued)
+        excess = groove_surface_excess(
+            t1 + t_frozen, np.where(refrozen, gap_time_s - t_frozen, 1.0)
+        )
+        scale = np.where(refrozen, 1.0 - excess, 1.0)
     r = solve_runner(
-        rear, corrections, dz=dz, dy=dy, initial_melt_m=melt.rear_initial_m, initial_clock_m=clock
-    )
+        rear, corrections, dz=dz, dy=dy, initial_melt_m=melt.rear_initial_m,
+        initial_clock_m=clock, ice_conduction_scale=scale,
+    )  # fmt: skip
     return GrooveRun(front=f, rear=r, melt=melt)
 
 

@@ -93,6 +93,12 @@ GROOVE_CLOCKS: dict[str, str] = {
         "under the front runner through the gap, as the refreeze estimate assumes, so the "
         "clock runs on (reference solver only)"
     ),
+    "cooled": (
+        "as `continue` where the layer survives the gap; where it refreezes, the surface "
+        "cools from then on (insulated) and the rear runner meets ice still warmer than "
+        "T_i: fresh clock, fast conduction into the ice scaled by 1 - "
+        "groove_surface_excess (reference solver only)"
+    ),
 }
 
 #: Keyword options each shear solver takes through ``solver_options`` (grid studies):
@@ -543,7 +549,7 @@ def refrozen_thickness_m(contact_time_s, gap_time_s: float, problem: ShearProble
     contact_time_s : float or ndarray
         Time the ice under the strip spent under the front runner [s]: the age t1 of
         its conduction clock at the front runner's tail.
-    gap_time_s : float
+    gap_time_s : float or ndarray
         Time until the rear runner arrives, axle spacing / speed [s].
     problem : ShearProblem
         The front runner (temperatures, ice thickness).
@@ -565,7 +571,7 @@ def refrozen_thickness_m(contact_time_s, gap_time_s: float, problem: ShearProble
     gap; shear heating and the runner's heat (eqs. 4.23, 4.26) stop with the contact.
     """
     t1 = np.asarray(contact_time_s, dtype=float)
-    dt = float(gap_time_s)
+    dt = np.asarray(gap_time_s, dtype=float)
     fast_flux = (
         2.0
         * (problem.melt_temp_c - problem.ice_temp_c)
@@ -576,6 +582,72 @@ def refrozen_thickness_m(contact_time_s, gap_time_s: float, problem: ShearProble
         ice.K_ICE * (problem.ice_temp_c - problem.base_temp_c) / problem.ice_thickness_m * dt
     )
     return np.maximum(fast_flux + slow_flux, 0.0) / (ice.RHO_WATER * ice.L_FUSION)
+
+
+def refreeze_time_s(contact_time_s, layer_m, problem: ShearProblem):
+    """Time after the front runner's tail at which ``layer_m`` of melt has refrozen [s].
+
+    Parameters
+    ----------
+    contact_time_s : float or ndarray
+        The strip's time under the front runner t1 [s] (see :func:`refrozen_thickness_m`).
+    layer_m : float or ndarray
+        Melt-layer thickness to refreeze [m], >= 0 (the exit layer less qll: what
+        :class:`GrooveMelt` must lose for the strip to be back at the quasi-liquid layer).
+    problem : ShearProblem
+        The front runner (temperatures, ice thickness).
+
+    Returns
+    -------
+    float or ndarray
+        t >= 0 with :func:`refrozen_thickness_m` (t1, t) = ``layer_m`` [s].
+
+    Notes
+    -----
+    The inverse of :func:`refrozen_thickness_m` in closed form: with u = sqrt(t1 + t),
+    A (u - sqrt(t1)) + B (u^2 - t1) = rho_w l_f h is a quadratic in u (A: the fast, B: the
+    slow conduction flux factor), solved in the cancellation-free form
+    u = 2C / (A + sqrt(A^2 + 4BC)), C = A sqrt(t1) + B t1 + rho_w l_f h.
+    """
+    t1 = np.asarray(contact_time_s, dtype=float)
+    a = (
+        2.0
+        * (problem.melt_temp_c - problem.ice_temp_c)
+        * math.sqrt(ice.K_ICE * ice.RHO_ICE * ice.C_ICE / math.pi)
+    )
+    b = ice.K_ICE * (problem.ice_temp_c - problem.base_temp_c) / problem.ice_thickness_m
+    c = a * np.sqrt(t1) + b * t1 + np.asarray(layer_m, dtype=float) * ice.RHO_WATER * ice.L_FUSION
+    u = 2.0 * c / (a + np.sqrt(a * a + 4.0 * b * c))
+    return np.maximum(u * u - t1, 0.0)
+
+
+def groove_surface_excess(heated_s, insulated_s):
+    """Surface temperature above T_i, as a fraction of (T_m - T_i), of a cooling groove [-].
+
+    Parameters
+    ----------
+    heated_s : float or ndarray
+        Time t_A the surface was held at the melting point T_m [s], > 0 (under the front
+        runner and while its melt refroze).
+    insulated_s : float or ndarray
+        Time tau since then with no heat flux through the surface [s], > 0.
+
+    Returns
+    -------
+    float or ndarray
+        (2 / pi) arctan(sqrt(t_A / tau)): 1 for tau -> 0, 0 for tau -> infinity.
+
+    Notes
+    -----
+    Semi-infinite ice with the fast-conduction boundary condition of eq. 4.25 (surface
+    at T_m from t = 0) until t_A, then an insulated surface (the air's conduction is
+    neglected, as the listing neglects it). The insulated problem is solved by even
+    reflection of the erfc profile of the first phase; its surface value is the closed
+    form above (checked against quadrature in tests/test_fast31b.py).
+    """
+    t_a = np.asarray(heated_s, dtype=float)
+    tau = np.asarray(insulated_s, dtype=float)
+    return 2.0 / math.pi * np.arctan(np.sqrt(t_a / tau))
 
 
 def groove_melt(

@@ -12,8 +12,8 @@ Readings (docs/fast31b.md, "The 3.5 % of p. 103"):
 - ``fast``: the fast solver (continuum limit of the listing), the listing's reading;
 - ``reference``: the listing port on the thesis grid (dz = 1 um, dy = 0.1 um, p. 88);
 - ``reference dz=2um``, ``reference dz=4um``: the same on grids coarser along the contact;
-- ``reference clock=continue``: thesis grid, groove clock ``continue``
-  (``friction.fast.GROOVE_CLOCKS``);
+- ``reference clock=continue``, ``reference clock=cooled``: thesis grid, groove clocks
+  ``continue`` and ``cooled`` (``friction.fast.GROOVE_CLOCKS``);
 - ``fast no refreeze``: the front runner's melt layer reaches the rear runner intact
   (axle spacing 1 nm), a bound.
 
@@ -56,6 +56,12 @@ READINGS: dict[str, tuple[str, dict, dict, float]] = {
     "reference clock=continue": (
         "reference",
         {"groove_clock": "continue"},
+        {},
+        fast.STANDARD_AXLE_SPACING_M,
+    ),
+    "reference clock=cooled": (
+        "reference",
+        {"groove_clock": "cooled"},
         {},
         fast.STANDARD_AXLE_SPACING_M,
     ),

@@ -249,6 +249,10 @@ def test_no_reading_reproduces_the_3_5_percent():
     cont = mean_relative({"groove_clock": "continue"}, {})
     assert cont == pytest.approx(-0.0703, abs=1e-4)
     assert cont != published
+    # The groove cooling once refrozen (the physical middle): -0.41 %.
+    cooled = mean_relative({"groove_clock": "cooled"}, {})
+    assert cooled == pytest.approx(-0.00412, abs=1e-4)
+    assert cooled != published
     # dz = 4 um gives the published number (-3.86 %) ...
     coarse = {"dz": 4e-6}
     assert mean_relative(coarse, coarse) == published
@@ -282,12 +286,78 @@ def test_groove_clock_continue_runs_the_clock_on():
     assert cont.rear.shear_force_n < restart.rear.shear_force_n
 
 
+@pytest.mark.parametrize("temp_c,speed", [(-2.0, 11.0), (-6.0, 26.0), (-14.0, 41.0)])
+def test_refreeze_time_inverts_the_refrozen_thickness(temp_c, speed):
+    # Closed-form inverse (a quadratic in sqrt(t1 + t)): round trip to float precision
+    # (rtol 1e-10: the quadratic's cancellation-free root loses a few digits at most).
+    front = fast.shear_problem(F_FRONT, speed, temp_c)
+    t1 = np.array([0.0, 1e-4, 2e-3, 5e-3])
+    layers = np.array([0.0, 1e-7, 3e-6, 2e-5])
+    t = fast.refreeze_time_s(t1, layers, front)
+    np.testing.assert_allclose(fast.refrozen_thickness_m(t1, t, front), layers, rtol=1e-10,
+                               atol=1e-18)  # fmt: skip
+    assert t[0] == 0.0
+
+
+@pytest.mark.parametrize("t_a,tau", [(0.018, 0.049), (0.004, 0.06), (0.02, 0.001)])
+def test_groove_surface_excess_matches_the_reflected_erfc_profile(t_a, tau):
+    # Surface value of the insulated phase by even reflection: int_0^inf erfc(x / (2
+    # sqrt(k t_A))) 2 G(x, tau) dx, G the heat kernel; quadrature to 1e-8.
+    from scipy.special import erfc
+
+    k = ice.K_ICE / (ice.RHO_ICE * ice.C_ICE)
+
+    def integrand(x):
+        kernel = np.exp(-x * x / (4 * k * tau)) / np.sqrt(4 * np.pi * k * tau)
+        return erfc(x / (2 * np.sqrt(k * t_a))) * 2 * kernel
+
+    width = 40 * np.sqrt(k * max(t_a, tau))
+    value, _ = integrate.quad(integrand, 0.0, width, limit=200, epsabs=1e-12)
+    assert fast.groove_surface_excess(t_a, tau) == pytest.approx(value, abs=1e-8)
+
+
+def test_groove_clock_cooled_between_restart_and_continue():
+    # "cooled" (GROOVE_CLOCKS) is "continue" on the strips whose layer survives the gap
+    # and a fresh clock, as "restart", on those that refreeze: at -2 C / 31 m/s the
+    # groove has both (bookkeeping exact, the outermost groove strip excepted: anomaly
+    # (c) resets it). On cold ice (-10 C: every strip refreezes) its weaker but fresh
+    # conduction must land between the other two readings. Coarse grid (16x cheaper
+    # than the thesis grid); the bookkeeping and the ordering do not depend on it.
+    from friction import _reference
+
+    grid = {"dz": 4e-6, "dy": 4e-7}
+
+    def runs(temp_c, speed):
+        front, rear = _problems(temp_c, speed)
+        gap = fast.STANDARD_AXLE_SPACING_M / speed
+        return {
+            clock: _reference.solve_groove(
+                front, rear, frozenset(), gap, groove_clock=clock, **grid
+            )
+            for clock in ("restart", "continue", "cooled")
+        }
+
+    warm = runs(-2.0, 31.0)
+    surviving = warm["cooled"].melt.surviving[:-1]
+    assert surviving.any() and not surviving.all()
+    n = len(surviving)
+    clock = {c: run.rear.contact_distance_m[:n] for c, run in warm.items()}
+    np.testing.assert_array_equal(clock["cooled"][surviving], clock["continue"][surviving])
+    np.testing.assert_array_equal(clock["cooled"][~surviving], clock["restart"][~surviving])
+    cold = runs(-10.0, 26.0)
+    assert not cold["cooled"].melt.surviving.any()
+    shear = {c: run.rear.shear_force_n for c, run in cold.items()}
+    assert shear["continue"] < shear["cooled"] < shear["restart"]
+
+
 def test_solver_options_are_validated():
     with pytest.raises(ValueError, match=r"'fast' takes no option.*dz"):
         fast.sled_mu(-6.0, 20.0, solver_options={"dz": 1e-6})
     with pytest.raises(ValueError, match=r"groove_clock applies to variant 3\.1b only"):
         fast.sled_mu(-6.0, 20.0, solver="reference", solver_options={"groove_clock": "continue"})
-    with pytest.raises(ValueError, match="unknown groove clock 'later'; valid: restart, continue"):
+    with pytest.raises(
+        ValueError, match="unknown groove clock 'later'; valid: restart, continue, cooled"
+    ):
         fast.sled_mu(-6.0, 20.0, variant="3.1b", solver="reference",
                      solver_options={"groove_clock": "later"})  # fmt: skip
     with pytest.raises(ValueError, match=r"dz = -1(\.0)? m must be finite and > 0"):
