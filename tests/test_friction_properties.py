@@ -1,4 +1,4 @@
-"""Property tests (hypothesis) of the F.A.S.T. 3.2b friction model, fast solver.
+"""Property tests (hypothesis) of the F.A.S.T. friction model (fast solver) and its helpers.
 
 Invariants from the acceptance of issue 2: mu finite and > 0 over the validity domain;
 a runner's resistance grows with its load; a larger rocker never raises mu at fixed
@@ -79,3 +79,28 @@ def test_bad_inputs_raise_naming_the_range(bad, match, solver):
 def test_any_temperature_above_minus_one_raises(t):
     with pytest.raises(ValueError, match=r"\[-25, -1\]"):
         fast.runner_resistance(800.0, 26.0, t)
+
+
+# F.A.S.T. 3.1b groove helpers (docs/fast31b.md, "The 3.5 % of p. 103")
+
+
+@FAST
+@given(temps, speeds, st.floats(0.0, 0.1), st.floats(0.0, 1e-4))
+def test_refreeze_time_round_trips(t, v, t1, layer):
+    # refreeze_time_s inverts refrozen_thickness_m (both increasing in time); the
+    # tolerance covers the quadratic's rounding for layers down to 0.
+    front = fast.shear_problem(700.0, v, t)
+    when = fast.refreeze_time_s(t1, layer, front)
+    assert when >= 0.0
+    assert fast.refrozen_thickness_m(t1, when, front) == pytest.approx(layer, rel=1e-9, abs=1e-18)
+
+
+@FAST
+@given(st.floats(1e-6, 10.0), st.floats(1e-6, 10.0), st.floats(1.001, 10.0))
+def test_groove_surface_excess_is_a_fraction_that_decays(t_a, tau, factor):
+    # Between T_i and T_m, cooler the longer the surface is insulated, warmer the longer
+    # it was held at T_m.
+    excess = fast.groove_surface_excess(t_a, tau)
+    assert 0.0 < excess < 1.0
+    assert fast.groove_surface_excess(t_a, tau * factor) < excess
+    assert fast.groove_surface_excess(t_a * factor, tau) > excess
