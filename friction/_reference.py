@@ -500,13 +500,14 @@ def solve_groove(
     if groove_clock == "continue":
         clock = continued
     elif groove_clock == "cooled":
-        t1 = melt.contact_time_s
-        t_frozen = refreeze_time_s(t1, melt.front_exit_m - melt.qll_m, front)
-        refrozen = t_frozen < gap_time_s
+        # Where the layer survives, the surface is still at T_m: the clock runs on. Where
+        # it refroze, the surface has cooled since: a fresh clock on warmer ice.
+        refrozen = ~melt.surviving
+        t_frozen = refreeze_time_s(melt.contact_time_s, melt.front_exit_m - melt.qll_m, front)
+        insulated = np.maximum(gap_time_s - t_frozen, 0.0)
+        with np.errstate(divide="ignore"):  # insulated = 0: excess 1 (the limit)
+            excess = groove_surface_excess(melt.contact_time_s + t_frozen, insulated)
         clock = np.where(refrozen, 0.0, continued)
-        excess = groove_surface_excess(
-            t1 + t_frozen, np.where(refrozen, gap_time_s - t_frozen, 1.0)
-        )
         scale = np.where(refrozen, 1.0 - excess, 1.0)
     r = solve_runner(
         rear, corrections, dz=dz, dy=dy, initial_melt_m=melt.rear_initial_m,

@@ -630,7 +630,7 @@ def groove_surface_excess(heated_s, insulated_s):
         Time t_A the surface was held at the melting point T_m [s], > 0 (under the front
         runner and while its melt refroze).
     insulated_s : float or ndarray
-        Time tau since then with no heat flux through the surface [s], > 0.
+        Time tau since then with no heat flux through the surface [s], >= 0.
 
     Returns
     -------
