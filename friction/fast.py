@@ -606,19 +606,24 @@ def refreeze_time_s(contact_time_s, layer_m, problem: ShearProblem):
     -----
     The inverse of :func:`refrozen_thickness_m` in closed form: with u = sqrt(t1 + t),
     A (u - sqrt(t1)) + B (u^2 - t1) = rho_w l_f h is a quadratic in u (A: the fast, B: the
-    slow conduction flux factor), solved in the cancellation-free form
-    u = 2C / (A + sqrt(A^2 + 4BC)), C = A sqrt(t1) + B t1 + rho_w l_f h.
+    slow conduction flux factor); its larger root, C = A sqrt(t1) + B t1 + rho_w l_f h,
+    u = 2C / (A + sqrt(A^2 + 4BC)) for A >= 0 (cancellation-free) and
+    u = (sqrt(A^2 + 4BC) - A) / (2B) for A < 0 (ice warmer than T_m, near -1 C: the fast
+    term melts, only the slow one refreezes; infinite if B = 0). A zero layer takes 0 s.
     """
     t1 = np.asarray(contact_time_s, dtype=float)
+    layer = np.asarray(layer_m, dtype=float)
     a = (
         2.0
         * (problem.melt_temp_c - problem.ice_temp_c)
         * math.sqrt(ice.K_ICE * ice.RHO_ICE * ice.C_ICE / math.pi)
     )
     b = ice.K_ICE * (problem.ice_temp_c - problem.base_temp_c) / problem.ice_thickness_m
-    c = a * np.sqrt(t1) + b * t1 + np.asarray(layer_m, dtype=float) * ice.RHO_WATER * ice.L_FUSION
-    u = 2.0 * c / (a + np.sqrt(a * a + 4.0 * b * c))
-    return np.maximum(u * u - t1, 0.0)
+    c = a * np.sqrt(t1) + b * t1 + layer * ice.RHO_WATER * ice.L_FUSION
+    disc = np.sqrt(a * a + 4.0 * b * c)
+    with np.errstate(divide="ignore", invalid="ignore"):  # masked below: layer 0, B = 0
+        u = 2.0 * c / (a + disc) if a >= 0.0 else (disc - a) / (2.0 * b)
+    return np.where(layer <= 0.0, 0.0, np.maximum(u * u - t1, 0.0))
 
 
 def groove_surface_excess(heated_s, insulated_s):
