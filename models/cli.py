@@ -12,12 +12,21 @@ import argparse
 
 
 def _contact_args(p) -> None:
-    p.add_argument("--load-kg", type=float, default=86.0, help="mass on the runner [kg]")
+    from friction.fast import STANDARD_CROSS_RADIUS_M, STANDARD_FRONT_MASS_KG
+
+    p.add_argument(
+        "--load-kg", type=float, default=STANDARD_FRONT_MASS_KG, help="mass on the runner [kg]"
+    )
     p.add_argument(
         "--ice-temp-c", type=float, default=-5.0, help="ice temperature [C] (hardness eq. 3.6)"
     )
     p.add_argument("--hardness-mpa", type=float, help="ice hardness [MPa] (overrides --ice-temp-c)")
-    p.add_argument("--cross-radius-mm", type=float, default=4.75, help="cross radius [mm]")
+    p.add_argument(
+        "--cross-radius-mm",
+        type=float,
+        default=STANDARD_CROSS_RADIUS_M * 1e3,
+        help="cross radius [mm]",
+    )
 
 
 def register(subparsers) -> None:
@@ -61,7 +70,9 @@ def register(subparsers) -> None:
     o.add_argument("--span-mm", type=float, default=300.0, help="profile from -span to +span")
     o.add_argument("--step-mm", type=float, default=5.0, help="reading spacing dz [mm]")
     o.add_argument("--sigma-um", type=float, default=1.5, help="gauge noise sigma [um]")
-    o.add_argument("--widths-mm", default="30:70:5", help="half widths start:stop:step [mm]")
+    o.add_argument(
+        "--widths-mm", default="30:70:5", help="half widths: numbers or start:stop:step ranges [mm]"
+    )
     o.add_argument("--repetitions", type=int, default=1000, help="noise repetitions")
     o.add_argument("--seed", type=int, default=None, help="random seed")
     o.add_argument("--json", action="store_true", help="print JSON")
@@ -93,7 +104,7 @@ def _hardness_pa(args) -> float:
 def _gauge(args) -> int:
     import numpy as np
 
-    from friction.ice import gravity
+    from friction.fast import standard_load_n
     from models import gauge, runners
     from sled.cli_common import print_json
 
@@ -116,7 +127,7 @@ def _gauge(args) -> int:
         label = runner.name
     rocker = gauge.rocker_from_gauge_m(g, a)
     profile = runner.profile_m(z)
-    load = args.load_kg * gravity()
+    load = standard_load_n(args.load_kg)
     hardness = _hardness_pa(args)
     eff = runner.effective_contact(load, hardness, args.cross_radius_mm * 1e-3)
     if args.plot:
@@ -180,19 +191,10 @@ def _plot_gauge(path, label, runner, z, g, rocker, a) -> None:
     save_figure(fig, path, close=True)
 
 
-def _parse_widths(text: str):
-    import numpy as np
-
-    try:
-        start, stop, step = (float(x) for x in text.split(":"))
-    except ValueError:
-        raise ValueError(f"--widths-mm {text!r}: expected start:stop:step in mm") from None
-    return np.arange(start, stop + step / 2, step) * 1e-3
-
-
 def _optimize(args) -> int:
     import numpy as np
 
+    from friction.sweep_cli import parse_values
     from models import gauge, runners
     from sled.cli_common import print_json, progress_bar
 
@@ -200,7 +202,7 @@ def _optimize(args) -> int:
     step = args.step_mm * 1e-3
     n = round(args.span_mm / args.step_mm)
     z = np.arange(-n, n + 1) * step
-    widths = _parse_widths(args.widths_mm)
+    widths = np.array(parse_values(args.widths_mm, "widths_mm")) * 1e-3
     with progress_bar("gauge sizes", enabled=not args.json) as progress:
         result = gauge.optimise_gauge(
             z, runner.profile_m(z), widths, sigma_m=args.sigma_um * 1e-6,

@@ -48,16 +48,6 @@ CORRECTIONS: dict[str, str] = {
 }
 
 
-def _check_corrections(corrections: Iterable[str]) -> frozenset[str]:
-    names = frozenset(corrections)
-    unknown = sorted(names - set(CORRECTIONS))
-    if unknown:
-        raise ValueError(
-            f"unknown gauge correction(s) {', '.join(unknown)}; valid: {', '.join(CORRECTIONS)}"
-        )
-    return names
-
-
 def gauge_reading_m(profile: Callable, z_m, half_width_m: float):
     """Reading of a rocker gauge centred at ``z_m`` on a known profile (no noise).
 
@@ -188,7 +178,9 @@ def reconstruct_profile_m(
     dz^2) (eq. 2.4), b_r(z_c) = g_dz(z_c) (eq. 2.7), then
     b_r(z +- dz) = 2 b_r(z) - b_r(z -+ dz) - 2 g_dz(z) (eq. 2.6). Listing A.1, p. 152.
     """
-    names = _check_corrections(corrections)
+    from friction.fast15 import check_corrections
+
+    names = check_corrections(corrections, CORRECTIONS)
     z = np.asarray(z_m, dtype=float)
     g = np.asarray(gauge_m, dtype=float)
     a = positive("gauge half width", half_width_m, "m")

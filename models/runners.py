@@ -31,6 +31,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from friction import contact, ice
+from friction.ice import ValidRange
 from models import gauge
 
 MM = 1e-3  #: metres per millimetre
@@ -45,15 +46,13 @@ LG_GAUGE_FLOOR_M = 20.0 * UM
 #: Spacing of the readings used to turn a gauge law into a profile [m].
 GAUGE_LAW_STEP_M = 1.0 * MM
 
-#: Span of a ``constant:R`` runner [m]: the designed front runner's, table 2.4.
-CONSTANT_RUNNER_SPAN_M = (-420.0 * MM, 500.0 * MM)
-
 #: Range of the inputs of the effective rocker (the F.A.S.T. ranges, p. 47 and p. 83,
 #: widened to what the contact geometry of eqs. 4.4-4.9 allows).
+_RANGE_SOURCE = "F.A.S.T. ranges widened to eqs. 4.4-4.9"
 EFFECTIVE_ROCKER_RANGES = {
-    "normal_load_n": (1.0, 5000.0),
-    "hardness_pa": (1.0e6, 100.0e6),
-    "cross_radius_m": (1.0e-3, 20.0e-3),
+    "normal_load_n": ValidRange("normal_load_n", 1.0, 5000.0, "N", _RANGE_SOURCE),
+    "hardness_pa": ValidRange("hardness_pa", 1.0e6, 100.0e6, "Pa", _RANGE_SOURCE),
+    "cross_radius_m": ValidRange("cross_radius_m", 1.0e-3, 20.0e-3, "m", _RANGE_SOURCE),
 }
 
 #: Step of the central difference that locates the lowest point [m]: truncation error
@@ -81,6 +80,9 @@ _DESIGN = {
         "a3": -2.79e-9, "b3": -1.94e-5, "c3": -1.15e-2, "e3": 1.35, "g3": -1.40e-8,
     },
 }  # fmt: skip
+
+#: Span of a ``constant:R`` runner [m]: the designed front runner's, table 2.4.
+CONSTANT_RUNNER_SPAN_M = (_DESIGN["front"]["zmin"] * MM, _DESIGN["front"]["zmax"] * MM)
 
 #: Named, opt-in corrections of anomalies of table 2.5. Default: none (as printed).
 DESIGN_CORRECTIONS: dict[str, str] = {
@@ -129,18 +131,24 @@ def designed_profile_m(z_m, which: str = "front", *, corrections: Iterable[str] 
     which is what is used. The heel (eq. 2.10) does not join the back section: see
     docs/runners.md.
     """
+    return _designed_profile_m(z_m, which, _design_parameters(which, corrections))
+
+
+def _design_parameters(which: str, corrections: Iterable[str]) -> dict:
+    """Parameters of tables 2.4 and 2.5 for one designed runner, corrections applied."""
+    from friction.fast15 import check_corrections
+
     if which not in _DESIGN:
         raise ValueError(f"unknown designed runner {which!r}; valid: {', '.join(_DESIGN)}")
-    names = frozenset(corrections)
-    unknown = sorted(names - set(DESIGN_CORRECTIONS))
-    if unknown:
-        raise ValueError(
-            f"unknown design correction(s) {', '.join(unknown)}; "
-            f"valid: {', '.join(DESIGN_CORRECTIONS)}"
-        )
+    names = check_corrections(corrections, DESIGN_CORRECTIONS)
     p = {**_DESIGN_COMMON, **_DESIGN[which]}
     if which == "rear" and "rear_back_slope_sign" in names:
         p["c1"] = abs(p["c1"])
+    return p
+
+
+def _designed_profile_m(z_m, which: str, p: dict):
+    """Eqs. 2.10-2.14 with the parameters ``p`` of :func:`_design_parameters` [m]."""
     z = np.asarray(z_m, dtype=float) / MM
     if np.any((z < p["zmin"] - 1e-9) | (z > p["zmax"] + 1e-9)):
         raise ValueError(
@@ -319,10 +327,6 @@ class Runner:
         """Gauge reading a rocker gauge would give on this runner (eq. 2.1, no noise) [m]."""
         return gauge.gauge_reading_m(self.profile_m, z_m, half_width_m)
 
-    def rocker_m(self, z_m, half_width_m: float = THESIS_GAUGE_HALF_WIDTH_M):
-        """Local rocker from the gauge reading at ``z_m`` (eqs. 2.1, 2.2) [m]."""
-        return gauge.rocker_from_gauge_m(self.gauge_m(z_m, half_width_m), half_width_m)
-
     def effective_contact(
         self, normal_load_n: float, hardness_pa: float, cross_radius_m: float
     ) -> EffectiveContact:
@@ -357,15 +361,9 @@ class Runner:
         """
         from scipy.optimize import brentq
 
-        values = {
-            "normal_load_n": normal_load_n,
-            "hardness_pa": hardness_pa,
-            "cross_radius_m": cross_radius_m,
-        }
-        for key, value in values.items():
-            lo, hi = EFFECTIVE_ROCKER_RANGES[key]
-            if not lo <= float(value) <= hi:
-                raise ValueError(f"{key} = {value!r} is outside the valid range [{lo:g}, {hi:g}]")
+        EFFECTIVE_ROCKER_RANGES["normal_load_n"].check(normal_load_n)
+        EFFECTIVE_ROCKER_RANGES["hardness_pa"].check(hardness_pa)
+        EFFECTIVE_ROCKER_RANGES["cross_radius_m"].check(cross_radius_m)
         z0 = self.lowest_point_m()
         reach = self.span_m[1] - z0
 
@@ -443,12 +441,10 @@ def runner_from_gauge_data(
 
 def designed_runner(which: str = "front", *, corrections: Iterable[str] = ()) -> Runner:
     """The designed 2-man ``"front"`` or ``"rear"`` runner (eqs. 2.10-2.14) as a Runner."""
-    designed_profile_m(0.0, which, corrections=corrections)  # validates the arguments
-    p = _DESIGN[which]
-    corr = tuple(corrections)
+    p = _design_parameters(which, corrections)  # validates the arguments once
     return Runner(
         f"designed-{which}",
-        lambda z: designed_profile_m(z, which, corrections=corr),
+        lambda z: _designed_profile_m(z, which, p),
         (p["zmin"] * MM, p["zmax"] * MM),
         RUNNER_SPECS[f"designed-{which}"],
     )
@@ -557,6 +553,39 @@ class RunnerMu:
         return (self.mu - self.mu_reference) / self.mu_reference
 
 
+def effective_rockers_m(
+    spec: str,
+    front_load_n: float,
+    rear_load_n: float,
+    ice_temp_c: float,
+    cross_radius_m: float,
+) -> tuple[float, float]:
+    """Effective rockers of a sled's front and rear runners under their loads.
+
+    Parameters
+    ----------
+    spec : str
+        Runner spec (:func:`runner_from_spec`), used for the front and the rear runner.
+    front_load_n, rear_load_n : float
+        Normal load per front and per rear runner [N].
+    ice_temp_c : float
+        Ice surface temperature [C] (hardness from eq. 3.6).
+    cross_radius_m : float
+        Cross-sectional radius [m].
+
+    Returns
+    -------
+    tuple of float
+        (front, rear) effective rocker [m] (:meth:`Runner.effective_rocker_m`).
+    """
+    runner = runner_from_spec(spec)
+    hardness = ice.ice_hardness_pa(ice_temp_c)
+    return (
+        runner.effective_rocker_m(front_load_n, hardness, cross_radius_m),
+        runner.effective_rocker_m(rear_load_n, hardness, cross_radius_m),
+    )
+
+
 def sled_mu_for_runner(
     spec: str,
     ice_temp_c: float,
@@ -590,17 +619,16 @@ def sled_mu_for_runner(
     """
     from friction import fast
 
-    runner = runner_from_spec(spec)
     front = (
         fast.standard_load_n(fast.STANDARD_FRONT_MASS_KG) if front_load_n is None else front_load_n
     )
     rear = fast.standard_load_n(fast.STANDARD_REAR_MASS_KG) if rear_load_n is None else rear_load_n
     rc = fast.STANDARD_CROSS_RADIUS_M if cross_radius_m is None else cross_radius_m
-    hardness = ice.ice_hardness_pa(ice_temp_c)
-    results = []
-    for load in (front, rear):
-        rocker = runner.effective_rocker_m(load, hardness, rc)
-        results.append(fast.runner_resistance(load, speed_m_s, ice_temp_c, rocker, rc, **kwargs))
+    rockers = effective_rockers_m(spec, front, rear, ice_temp_c, rc)
+    results = [
+        fast.runner_resistance(load, speed_m_s, ice_temp_c, rocker, rc, **kwargs)
+        for load, rocker in zip((front, rear), rockers, strict=True)
+    ]
     return fast.SledResult(front=results[0], rear=results[1])
 
 

@@ -68,11 +68,6 @@ class SurveyRow:
     const: bool
     line: int
 
-    @property
-    def length_m(self) -> float:
-        """Segment length [m]."""
-        return self.end_m - self.start_m
-
 
 @dataclass(frozen=True)
 class PublishedMean:

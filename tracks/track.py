@@ -32,9 +32,8 @@ from functools import cache
 
 import numpy as np
 
+from friction.ice import ValidRange
 from tracks.survey import SurveyRow, mean_slope, read_segments
-
-G = 9.80665  # standard gravity [m/s^2], only used to document the kink-radius choice
 
 #: Default kink radius [m]. Chosen so that the centripetal acceleration v^2/R at the
 #: highest straight-section speeds (40 m/s) stays within 5 % of g cos(theta) for slopes up
@@ -45,21 +44,16 @@ DEFAULT_KINK_RADIUS_M = 3300.0
 #: An arc may use at most this fraction of each adjacent constant-slope run [-].
 ARC_MAX_FRACTION_OF_RUN = 0.5
 
-#: Valid ranges of the parameters [unit in the name].
+#: Valid ranges of the parameters (named as the arguments, unit in the name).
 VALID_RANGES = {
-    "kink_radius_m": (0.0, 1.0e6),
-    "incline_slope_deg": (-30.0, 30.0),
-    "incline_length_m": (1.0, 5000.0),
+    "kink_radius_m": ValidRange("kink_radius_m", 0.0, 1.0e6, "m", "0 = exact kinks"),
+    "incline_slope_deg": ValidRange(
+        "incline_slope_deg", -30.0, 30.0, "deg", "synthetic incline, either direction"
+    ),
+    "incline_length_m": ValidRange("incline_length_m", 1.0, 5000.0, "m", "synthetic incline"),
 }
 #: Slack on the along-track range when evaluating the profile [m].
 S_TOLERANCE_M = 1e-9
-
-
-def _check_range(name: str, value: float) -> float:
-    lo, hi = VALID_RANGES[name]
-    if not (math.isfinite(value) and lo <= value <= hi):
-        raise ValueError(f"{name} = {value} outside the valid range [{lo}, {hi}]")
-    return float(value)
 
 
 @dataclass(frozen=True)
@@ -327,11 +321,6 @@ class Track:
         return tuple(a.s_m for a in self.kink_arcs)
 
     @property
-    def kink_radius_m(self) -> float:
-        """Requested kink radius (0 = exact kinks) [m]."""
-        return self.kink_arcs[0].requested_radius_m if self.kink_arcs else math.nan
-
-    @property
     def mean_slope_deg(self) -> float:
         """Mean slope as the thesis computes it: unweighted mean of segment slopes [deg].
 
@@ -457,22 +446,6 @@ class Track:
         """
         z = self._evaluate(s)[2]
         return float(z) if z.ndim == 0 else z
-
-    def heading_rad(self, s):
-        """Heading of the centreline in the horizontal plane (0 = +x; straight tracks).
-
-        Parameters
-        ----------
-        s : float or array_like
-            Along-track position [m].
-
-        Returns
-        -------
-        float or ndarray
-            Heading [rad].
-        """
-        s, _ = self._locate(s)
-        return 0.0 if s.ndim == 0 else np.zeros_like(s)
 
     def point(self, s, lateral=0.0):
         """World position of the ice surface.
@@ -747,7 +720,7 @@ def _unknown(spec: str) -> ValueError:
     return ValueError(f"unknown track spec {spec!r}; valid specs: {', '.join(TRACK_SPECS)}")
 
 
-def _surveyed(spec: str, base: str, const_only: bool) -> dict:
+def _surveyed(base: str, const_only: bool) -> dict:
     info = SURVEYED_TRACKS[base]
     rows, notes = _rows(info.file)
     const_rows = [r for r in rows if r.const]
@@ -790,9 +763,9 @@ def _incline(spec: str, args: list[str]) -> dict:
         raise ValueError(
             f"track spec {spec!r}: DEG and LENGTH_M must be numbers ({INCLINE_PATTERN})"
         ) from None
-    slope = _check_range("incline_slope_deg", values[0])
-    length = _check_range(
-        "incline_length_m", values[1] if len(values) > 1 else INCLINE_DEFAULT_LENGTH_M
+    slope = VALID_RANGES["incline_slope_deg"].check(values[0])
+    length = VALID_RANGES["incline_length_m"].check(
+        values[1] if len(values) > 1 else INCLINE_DEFAULT_LENGTH_M
     )
     return {
         "name": f"synthetic incline {slope:g} deg, {length:g} m",
@@ -833,7 +806,7 @@ def get_track(spec: str, kink_radius_m: float | None = None) -> Track:
     p. 52, p. 115 and app. E.2; Oval: p. 115.
     """
     radius = DEFAULT_KINK_RADIUS_M if kink_radius_m is None else kink_radius_m
-    radius = _check_range("kink_radius_m", float(radius))
+    radius = VALID_RANGES["kink_radius_m"].check(radius)
     if not isinstance(spec, str):
         raise _unknown(str(spec))
     text = spec.strip().lower()
@@ -841,7 +814,7 @@ def get_track(spec: str, kink_radius_m: float | None = None) -> Track:
     if base == "incline":
         fields = _incline(spec, args)
     elif base in SURVEYED_TRACKS and (args == [] or (args == ["const"] and base != "oval")):
-        fields = _surveyed(spec, base, const_only=bool(args))
+        fields = _surveyed(base, const_only=bool(args))
     else:
         raise _unknown(spec)
     return Track(spec=text, kink_arcs=_kink_arcs(fields["segments"], radius), **fields)

@@ -12,9 +12,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from friction.fast import STANDARD_CROSS_RADIUS_M
 from sled.results import check_warnings
 from tracks.geometry import DEFAULT_ARC_PIECE_M, CrestContactCorrection, add_track_to_spec
-from tracks.track import Track
+from tracks.track import RUNNER_GAUGE_M, Track
 
 #: Time step of the checks [s] (the simulator's step).
 TIMESTEP_S = 1e-3
@@ -22,13 +23,15 @@ TIMESTEP_S = 1e-3
 BOX_HALF_SIZE_M = (0.2, 0.1, 0.025)
 BOX_MASS_KG = 100.0
 #: Runner capsule of the thesis' runners: cross-sectional radius 4.75 mm (p. 116).
-RUNNER_RADIUS_M = 0.00475
+RUNNER_RADIUS_M = STANDARD_CROSS_RADIUS_M
 RUNNER_HALF_LENGTH_M = 0.15
 #: Runner capsule half-length of the sled-like test body: the simulator's runners
 #: (models/mjcf/sled_2man.xml) [m].
 SLED_RUNNER_HALF_LENGTH_M = 0.05
 #: Half the distance between front and rear runners of the sled-like test body [m].
 SLED_HALF_WHEELBASE_M = 0.8
+#: Distance from a stop limit of :func:`slide` within which the exact projection decides [m].
+STOP_CHECK_MARGIN_M = 0.1
 
 
 @dataclass(frozen=True)
@@ -98,7 +101,7 @@ def build_model(track: Track, body: str = "box", *, arc_piece_m: float = DEFAULT
             condim=1,
         )
     elif body == "runners":
-        gauge = track.cross_section.groove_spacing_m or 0.67
+        gauge = track.cross_section.groove_spacing_m or RUNNER_GAUGE_M
         for side, y in (("left", 0.5 * gauge), ("right", -0.5 * gauge)):
             test.add_geom(
                 name=f"test_runner_{side}",
@@ -110,7 +113,7 @@ def build_model(track: Track, body: str = "box", *, arc_piece_m: float = DEFAULT
                 condim=1,
             )
     elif body == "sled":
-        gauge = track.cross_section.groove_spacing_m or 0.67
+        gauge = track.cross_section.groove_spacing_m or RUNNER_GAUGE_M
         for end, x in (("front", SLED_HALF_WHEELBASE_M), ("rear", -SLED_HALF_WHEELBASE_M)):
             for side, y in (("left", 0.5 * gauge), ("right", -0.5 * gauge)):
                 test.add_geom(
@@ -211,7 +214,14 @@ def slide(
     bid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "test_body")
     f6 = np.zeros(6)
     rows = []
+    centres = []
     crest = CrestContactCorrection(model)
+    # Cheap stop test: s and the ice height from x by interpolation on the profile's
+    # nearly straight pieces; the exact projection only within STOP_CHECK_MARGIN_M of a
+    # limit. The estimate errs by about the height above the ice times sin(theta) < |dz|.
+    s_knots = track.breaks(0.25)
+    x_knots, _, z_knots = track.point(s_knots).T
+    lo, hi = stop_before_end_m, track.length_m - stop_before_end_m
     for _ in range(round(duration_s / model.opt.timestep)):
         mujoco.mj_step1(model, data)
         if crest.active:
@@ -223,20 +233,17 @@ def slide(
             mujoco.mj_contactForce(model, data, i, f6)
             total += f6[0]
         centre = data.xpos[bid].copy()
-        s, lateral, offset = track.project(centre)
-        rows.append(
-            (
-                data.time,
-                s,
-                np.linalg.norm(data.qvel[0:3]),
-                total,
-                offset - _bottom_offset(body),
-                lateral,
-            )
-        )
-        if not stop_before_end_m < s < track.length_m - stop_before_end_m:
-            break
-    t, s, speed, force, gap, lateral = (np.array(c) for c in zip(*rows, strict=True))
+        centres.append(centre)
+        rows.append((data.time, np.linalg.norm(data.qvel[0:3]), total))
+        s_guess = np.interp(centre[0], x_knots, s_knots)
+        margin = STOP_CHECK_MARGIN_M + abs(centre[2] - np.interp(centre[0], x_knots, z_knots))
+        if not lo + margin < s_guess < hi - margin:
+            s = track.project(centre)[0]
+            if not lo < s < hi:
+                break
+    t, speed, force = (np.array(c) for c in zip(*rows, strict=True))
+    s, lateral, offset = track.project(np.array(centres))
+    gap = offset - _bottom_offset(body)
     theta = track.slope_rad(s)
     static = mass * g * np.cos(theta)
     dynamic = mass * (g * np.cos(theta) - speed**2 * track.curvature(s))
