@@ -28,12 +28,11 @@ from pathlib import Path
 import numpy as np
 
 from friction.ice import ValidRange
+from sled.results import RUNNERS
 from tracks.track import RUNNER_GAUGE_M
 
 MJCF_DIR = Path(__file__).resolve().parent / "mjcf"
 
-#: Runner names, in the order of :data:`sled.results.RUNNERS`.
-RUNNERS = ("FL", "FR", "RL", "RR")
 #: Bodies whose poses are recorded, in order.
 BODY_NAMES = ("sled", "front", "front_axle", "rear_axle")
 #: Body carrying each runner.
@@ -217,9 +216,8 @@ def _add_sensors(spec) -> None:
     }
     for name, stype, otype, oname in SENSORS:
         sensor = spec.add_sensor(name=name, type=types[stype])
-        if otype is not None:
-            sensor.objtype = objs[otype]
-            sensor.objname = oname
+        sensor.objtype = objs[otype]
+        sensor.objname = oname
 
 
 def build_sled_spec(
@@ -276,8 +274,8 @@ def build_sled_spec(
     spec = load_spec(kind)
     bodies = _body_masses(spec)
 
-    total0, _ = _centre_of_mass_x(spec)
     if mass_kg is not None:
+        total0, _ = _centre_of_mass_x(spec)
         scale = VALID_RANGES["mass_kg"].check(mass_kg) / total0
         for body in bodies.values():
             body.mass *= scale

@@ -8,29 +8,9 @@ Usage: ``python scripts/bench_sim.py [--json] [--steps N] [--no-recording]``.
 
 from __future__ import annotations
 
-import argparse
-import json
 import sys
 
-from sled.bench import bench, bench_recording, format_report
-
-
-def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--json", action="store_true", help="print a JSON object")
-    parser.add_argument("--steps", type=int, default=20000, help="steps per measurement")
-    parser.add_argument("--no-recording", action="store_true", help="skip the recording timing")
-    args = parser.parse_args(argv)
-    r = bench(args.steps)
-    if not args.no_recording:
-        r.update(bench_recording())
-    if args.json:
-        json.dump(r, sys.stdout, indent=2)
-        sys.stdout.write("\n")
-    else:
-        print(format_report(r))
-    return 0
-
+from sled.cli import main
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main(["bench", *sys.argv[1:]]))

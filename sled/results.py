@@ -102,11 +102,6 @@ class RunResult:
         return len(self.columns["time_s"])
 
 
-def csv_columns(result: RunResult) -> tuple[str, ...]:
-    """The CSV column names of a run, in order (names with units)."""
-    return tuple(result.columns)
-
-
 def write_csv(result: RunResult, path, every: int = 1) -> None:
     """Write the run's columns as CSV, one row per recorded step (or every ``every`` rows).
 
@@ -126,7 +121,7 @@ def write_csv(result: RunResult, path, every: int = 1) -> None:
 
     if every < 1:
         raise ValueError(f"csv every = {every} must be >= 1")
-    names = csv_columns(result)
+    names = tuple(result.columns)  # the CSV columns, in order
     table = np.column_stack([result.columns[n] for n in names])[::every]
     with atomic_path(path) as tmp, open(tmp, "w", newline="") as fh:
         fh.write(",".join(names) + "\n")

@@ -116,7 +116,6 @@ def drag_constant(air_density_kg_m3: float, cda_m2: float) -> float:
 
 
 # -- friction models -----------------------------------------------------------------
-FRICTION_KINDS = ("fast", "constant", "linear", "callable")
 _KIND_CODE = {"constant": 0, "linear": 1, "fast": 2, "callable": 3}
 FRICTION_SPECS = "fast | constant:MU | linear:MU0,MU1"
 
@@ -224,16 +223,12 @@ def axle_rockers(config, params, weight_n: float) -> tuple[float, float]:
     """
     if config.runner is None:
         return params.rocker_m, params.rocker_m
-    from friction.ice import ice_hardness_pa
-    from models.runners import runner_from_spec
+    from models.runners import effective_rockers_m
 
-    runner = runner_from_spec(config.runner)
-    hardness = ice_hardness_pa(config.ice_temp_c)
     front_load = weight_n * params.front_fraction / 2.0
     rear_load = weight_n * (1.0 - params.front_fraction) / 2.0
-    return (
-        runner.effective_rocker_m(front_load, hardness, params.cross_radius_m),
-        runner.effective_rocker_m(rear_load, hardness, params.cross_radius_m),
+    return effective_rockers_m(
+        config.runner, front_load, rear_load, config.ice_temp_c, params.cross_radius_m
     )
 
 
@@ -831,7 +826,6 @@ class Prepared:
     crest: CrestContactCorrection
     alpha_kg_m: float
     air_density_kg_m3: float
-    friction: FrictionModel
     start_s_m: float
     qpos0: np.ndarray
     qvel0: np.ndarray
@@ -889,9 +883,7 @@ def prepare(config: RunConfig, table_progress=None) -> Prepared:
     import mujoco
 
     from models.sled import BODY_NAMES, RUNNER_BODY
-    from models.sled import RUNNERS as MODEL_RUNNERS
 
-    assert MODEL_RUNNERS == RUNNERS
     VALID_RANGES["ice_temp_c"].check(config.ice_temp_c)
     VALID_RANGES["entry_speed_m_s"].check(config.entry_speed_m_s)
     for name in (
@@ -961,13 +953,15 @@ def prepare(config: RunConfig, table_progress=None) -> Prepared:
     rockers = axle_rockers(config, params, mass * G)
     grid = np.zeros((2, 2, 4, 4))  # [axle (front, rear), plane (plough, shear), ...]
     if friction.kind == "fast":
-        tables = [
-            fast_table(rocker, params.cross_radius_m, config.ice_temp_c, progress=table_progress)
-            for rocker in rockers
-        ]
+        tables = {  # one table per distinct rocker (both axles alike without a runner)
+            rocker: fast_table(
+                rocker, params.cross_radius_m, config.ice_temp_c, progress=table_progress
+            )
+            for rocker in dict.fromkeys(rockers)
+        }
         # Both tables share friction.table's default grid, hence the same scalars.
-        par[P_FT : P_FT + 8] = tables[0][0]
-        grid = np.stack([logs for _, logs in tables])
+        par[P_FT : P_FT + 8] = tables[rockers[0]][0]
+        grid = np.stack([tables[rocker][1] for rocker in rockers])
     elif friction.kind == "callable":
         grid = np.stack([callable_grid(friction.func, max_load)] * 2)
     par[P_DT] = dt
@@ -1006,7 +1000,6 @@ def prepare(config: RunConfig, table_progress=None) -> Prepared:
         crest=CrestContactCorrection(model, track),
         alpha_kg_m=alpha,
         air_density_kg_m3=rho,
-        friction=friction,
         start_s_m=start,
         qpos0=qpos0,
         qvel0=qvel0,
@@ -1123,18 +1116,19 @@ def run_prepared(prep: Prepared, progress=None, check_every: int = 1000):
         if not np.all(np.isfinite(data.qvel)):
             raise SimulationError(f"non-finite velocity at t = {data.time:.4f} s")
         if progress is not None:
-            done_permille = max(done_permille, _progress_permille(prep, data, k))
+            done_permille = max(done_permille, _progress_permille(prep, st[S_S_NOW], k))
             progress(1000 if status else done_permille, 1000)
         if status:
             break
     return rec, int(st[S_ROW]), status, k
 
 
-def _progress_permille(prep: Prepared, data, k: int) -> int:
+def _progress_permille(prep: Prepared, s_now: float, k: int) -> int:
     """How far a run is, in 1/1000: the larger of the time used (of the longest duration)
-    and the distance covered towards the end of the track the sled is heading for."""
-    root = prep.model.body("sled").id
-    s_now = float(prep.track.project(data.subtree_com[root])[0])
+    and the distance covered towards the end of the track the sled is heading for.
+
+    ``s_now`` is the along-track position of the centre of mass [m] (the step kernel's).
+    """
     lo, hi = prep.par[P_S_LO], prep.par[P_S_HI]
     heading_up = prep.config.entry_speed_m_s < 0
     span = (prep.start_s_m - lo) if heading_up else (hi - prep.start_s_m)

@@ -612,16 +612,20 @@ class CrestContactCorrection:
         import mujoco
 
         self._mujoco = mujoco
-        discs = (
-            [] if track is None else [p for p in floor_layout(track) if isinstance(p, CrestDisc)]
-        )
-        self.s_ranges = np.array([(p.s0_m, p.s1_m) for p in discs]).reshape(-1, 2)
+        self._geom = int(mujoco.mjtObj.mjOBJ_GEOM)
+        self._frictionless = int(mujoco.mjtConstraint.mjCNSTR_CONTACT_FRICTIONLESS)
+        # one crest disc per piece of the profile with curvature > 0 (floor_layout)
+        pieces = () if track is None else track.profile_pieces
+        self.s_ranges = np.array([(p[0], p[1]) for p in pieces if p[3] > 0.0]).reshape(-1, 2)
         self.disc_radius = np.zeros(model.ngeom)
         for g in range(model.ngeom):
             name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g) or ""
             if name.startswith(f"{prefix}_crest_"):
                 self.disc_radius[g] = model.geom_size[g, 0]
         self.active = bool(np.any(self.disc_radius > 0))
+        # plain lists for apply, which runs every step near a crest
+        self._disc_radius = self.disc_radius.tolist()
+        self._geom_radius = model.geom_size[:, 0].tolist()
         self._res = np.zeros(6)
 
     def windows(self, margin_m: float) -> tuple[tuple[float, float], ...]:
@@ -634,24 +638,32 @@ class CrestContactCorrection:
 
     def apply(self, model, data) -> int:
         """Correct ``data.efc_aref`` in place; call after ``mj_step1``. Returns rows changed."""
-        mujoco = self._mujoco
-        frictionless = int(mujoco.mjtConstraint.mjCNSTR_CONTACT_FRICTIONLESS)
-        changed = 0
+        object_velocity = self._mujoco.mj_objectVelocity
+        geom_obj, res = self._geom, self._res
+        disc_radius, geom_radius = self._disc_radius, self._geom_radius
+        rows = np.flatnonzero(data.efc_type == self._frictionless).tolist()
+        if not rows:
+            return 0
+        efc_id = data.efc_id.tolist()
+        contact = data.contact
+        geoms = contact.geom.tolist()
+        frames = contact.frame
         aref = data.efc_aref
-        for i in np.flatnonzero(data.efc_type == frictionless):
-            c = data.efc_id[i]
-            g1, g2 = data.contact.geom[c]
-            if self.disc_radius[g1] > 0:
+        changed = 0
+        for i in rows:
+            c = efc_id[i]
+            g1, g2 = geoms[c]
+            if disc_radius[g1] > 0:
                 disc, other = g1, g2
-            elif self.disc_radius[g2] > 0:
+            elif disc_radius[g2] > 0:
                 disc, other = g2, g1
             else:
                 continue
-            mujoco.mj_objectVelocity(model, data, mujoco.mjtObj.mjOBJ_GEOM, other, self._res, 0)
-            v = self._res[3:6]
-            n = data.contact.frame[c][:3]
+            object_velocity(model, data, geom_obj, other, res, 0)
+            v = res[3:6]
+            n = frames[c, :3]
             vt2 = float(v @ v - (v @ n) ** 2)
-            rho = self.disc_radius[disc] + model.geom_size[other, 0]
+            rho = disc_radius[disc] + geom_radius[other]
             aref[i] -= vt2 / rho
             changed += 1
         return changed
