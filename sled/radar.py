@@ -13,7 +13,8 @@ four surveyed straights (Poirier 2011, ch. 5, app. E). This module
   ``slope = -alpha`` and ``intercept = -mu g`` (eq. 5.4, figs. 5.7-5.8), a weighted fit of
   station means (fig. 5.10) and the regression of eq. 5.9 (table 5.1);
 - writes what a Stalker radar gun would have logged from a simulated speed history
-  (:func:`synthetic_radar`, :func:`write_run_csv`);
+  (:func:`synthetic_radar`, :func:`write_run_csv`) and the manifest of a campaign
+  (:func:`write_manifest`);
 - generates synthetic campaigns with known mu and alpha by integrating eq. 5.1 for a
   point mass (:func:`point_mass_speed`, :func:`make_synthetic_campaign`). That is the
   point-mass special case of the simulator, kept here only to test the analysis.
@@ -279,6 +280,59 @@ def read_manifest(path: str | os.PathLike) -> tuple[list[dict], dict]:
     return rows, {"path": path, "columns": list(columns), "n_runs": len(rows)}
 
 
+def write_manifest(
+    path: str | os.PathLike, rows: Sequence[Mapping[str, str]], *, comments: Sequence[str] = ()
+) -> Path:
+    """Write a radar manifest atomically: ``#`` comments, the header, one line per run.
+
+    Parameters
+    ----------
+    path : str or path-like
+        Destination; written to a temporary file in the same folder, then renamed.
+    rows : sequence of mapping
+        One mapping per run, column name -> cell text (the caller formats the numbers;
+        ``""`` is an empty cell, "not given"). The header holds the columns of
+        :data:`MANIFEST_REQUIRED` and :data:`MANIFEST_OPTIONAL` that any row names, in
+        that order; a row without one of them gets an empty cell.
+    comments : sequence of str
+        Lines written first, each as ``# {comment}`` (the reader skips them).
+
+    Returns
+    -------
+    Path
+        ``path``; :func:`read_manifest` reads it back.
+
+    Raises
+    ------
+    ValueError
+        No rows, a row missing a required column or naming an unknown one, or a cell
+        or comment that would break the line structure (a comma or a line break).
+    """
+    if not rows:
+        raise ValueError("a manifest needs at least one run")
+    allowed = MANIFEST_REQUIRED + MANIFEST_OPTIONAL
+    for row in rows:
+        missing = [c for c in MANIFEST_REQUIRED if c not in row]
+        unknown = [c for c in row if c not in allowed]
+        if missing or unknown:
+            raise ValueError(
+                f"manifest row {dict(row)}: missing column(s) {missing}, unknown {unknown} "
+                f"(allowed: {', '.join(allowed)})"
+            )
+        bad = [c for c, text in row.items() if any(ch in text for ch in ",\r\n")]
+        if bad:
+            raise ValueError(f"manifest row {dict(row)}: comma or line break in {bad}")
+    if any("\n" in c or "\r" in c for c in comments):
+        raise ValueError("a manifest comment must be a single line")
+    columns = [c for c in allowed if any(c in row for row in rows)]
+    lines = [f"# {comment}" for comment in comments]
+    lines.append(",".join(columns))
+    lines += [",".join(row.get(c, "") for c in columns) for row in rows]
+    path = Path(path)
+    write_text(path, "\n".join(lines) + "\n")
+    return path
+
+
 def read_radar_log(manifest_path: str | os.PathLike) -> tuple[list[RadarRun], dict]:
     """Read a radar campaign: the manifest and every run file, windowed and checked.
 
@@ -425,36 +479,6 @@ def drag_area_m2(alpha_kg_m: float, air_density_kg_m3: float) -> float:
     Poirier (2011), eq. 5.3, p. 125; with eq. 5.7, p. 129 (``C_d = 2 alpha / (rho A)``).
     """
     return 2.0 * alpha_kg_m / MANIFEST_RANGES["air_density_kg_m3"].check(air_density_kg_m3)
-
-
-def air_density_ideal_gas(pressure_pa: float, temperature_c: float, r_specific=287.0) -> float:
-    """Dry-air density from the ideal gas law, as the thesis computes it.
-
-    Parameters
-    ----------
-    pressure_pa : float
-        Air pressure [Pa].
-    temperature_c : float
-        Air temperature [C].
-    r_specific : float
-        Specific gas constant of dry air [J/kg/K]; the thesis uses 287.
-
-    Returns
-    -------
-    float
-        ``rho = p / (R0 (273.15 + T))`` [kg/m^3].
-
-    Notes
-    -----
-    Poirier (2011), eq. 5.6, p. 128: 88.64 kPa and -10.6 C give 1.18 kg/m^3.
-    """
-    kelvin = 273.15 + temperature_c
-    if not (pressure_pa > 0 and kelvin > 0):
-        raise ValueError(
-            f"pressure_pa = {pressure_pa!r} Pa and temperature_c = {temperature_c!r} C must "
-            "give a positive pressure and absolute temperature (valid range (0, inf))"
-        )
-    return pressure_pa / (r_specific * kelvin)
 
 
 def slope_from_oscillation(up_m_s2: Sequence[float], down_m_s2: Sequence[float], g: float = G):
@@ -775,6 +799,25 @@ class RadarAnalysis:
         return out
 
 
+def station_indices(runs: Sequence[RadarRun]) -> dict[str, list[int]]:
+    """Indices of the runs of each station, stations in order of their first run.
+
+    Parameters
+    ----------
+    runs : sequence of RadarRun
+        Anything with a ``station`` attribute.
+
+    Returns
+    -------
+    dict
+        Station name -> indices into ``runs`` (increasing).
+    """
+    indices: dict[str, list[int]] = {}
+    for i, run in enumerate(runs):
+        indices.setdefault(run.station, []).append(i)
+    return indices
+
+
 def _station_means(runs, x, y, exact_slope, g) -> list[StationMean]:
     """Station means of (x, y) with error bars, for stations with >= 2 runs (fig. 5.10).
 
@@ -785,9 +828,7 @@ def _station_means(runs, x, y, exact_slope, g) -> list[StationMean]:
     thesis also adds the maximum observed wind; that is not in a radar log.
     """
     stations = []
-    names = list(dict.fromkeys(run.station for run in runs))
-    for name in names:
-        idx = [i for i, run in enumerate(runs) if run.station == name]
+    for name, idx in station_indices(runs).items():
         if len(idx) < 2:
             continue
         ys = y[idx]
@@ -1147,20 +1188,11 @@ def make_synthetic_campaign(
     seeds = np.random.SeedSequence(seed).spawn(len(combos) + 1)
     mus = mu + mu_sd * np.random.default_rng(seeds[-1]).standard_normal(len(combos))
     t_sim = np.linspace(0.0, window_s + 2 * lead_s, round((window_s + 2 * lead_s) * 1000) + 1)
-    header = [*MANIFEST_REQUIRED, "t_start_s", "t_end_s", "sampling_hz"]
-    if air_density_kg_m3 is not None:
-        header.append("air_density_kg_m3")
-    if slope_sd_deg is not None:
-        header.append("slope_sd_deg")
     truth = (
         f"mu={mu:g}, alpha_kg_m={alpha_kg_m:g}, mu_sd={mu_sd:g}, seed={seed}, "
         f"noise_sd_m_s={noise_sd_m_s:g}, precision_m_s={precision_m_s:g}, g={g:g}"
     )
-    lines = [
-        "# SYNTHETIC radar campaign written by sled.radar.make_synthetic_campaign",
-        f"# (point mass, eq. 5.1 of Poirier 2011): {truth}",
-        ",".join(header),
-    ]
+    rows = []
     for i, ((name, slope, mass, v0), mu_run, run_seed) in enumerate(
         zip(combos, mus, seeds, strict=False)
     ):
@@ -1183,24 +1215,27 @@ def make_synthetic_campaign(
         )
         file = f"run_{i:03d}.csv"
         write_run_csv(out / file, t, v)
-        cells = [
-            f"r{i:03d}",
-            file,
-            name,
-            f"{slope:g}",
-            f"{mass:g}",
-            f"{ice_temp_c:g}",
-            f"{lead_s:g}",
-            f"{lead_s + window_s:g}",
-            f"{sampling_hz:g}",
-        ]
+        row = {
+            "run_id": f"r{i:03d}",
+            "file": file,
+            "station": name,
+            "slope_deg": f"{slope:g}",
+            "mass_kg": f"{mass:g}",
+            "ice_temp_c": f"{ice_temp_c:g}",
+            "t_start_s": f"{lead_s:g}",
+            "t_end_s": f"{lead_s + window_s:g}",
+            "sampling_hz": f"{sampling_hz:g}",
+        }
         if air_density_kg_m3 is not None:
-            cells.append(f"{air_density_kg_m3:g}")
+            row["air_density_kg_m3"] = f"{air_density_kg_m3:g}"
         if slope_sd_deg is not None:
-            cells.append(f"{slope_sd_deg:g}")
-        lines.append(",".join(cells))
-    manifest = out / "manifest.csv"
-    write_text(manifest, "\n".join(lines) + "\n")
+            row["slope_sd_deg"] = f"{slope_sd_deg:g}"
+        rows.append(row)
+    comments = (
+        "SYNTHETIC radar campaign written by sled.radar.make_synthetic_campaign",
+        f"(point mass, eq. 5.1 of Poirier 2011): {truth}",
+    )
+    manifest = write_manifest(out / "manifest.csv", rows, comments=comments)
     return manifest
 
 
@@ -1225,9 +1260,7 @@ def plot_analysis(analysis: RadarAnalysis, path: str | os.PathLike) -> None:
     a = analysis
     cos_note = " / cos θ" if a.exact_slope else ""
     fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.5), constrained_layout=True)
-    names = list(dict.fromkeys(run.station for run in a.runs))
-    for name in names:
-        idx = [i for i, run in enumerate(a.runs) if run.station == name]
+    for name, idx in station_indices(a.runs).items():
         left.plot(a.x[idx], a.y[idx], "o", ms=4, alpha=0.6, label=name)
     xs = np.linspace(min(0.0, a.x.min()), a.x.max() * 1.05, 200)
     design = np.column_stack([xs, np.ones_like(xs)])

@@ -48,14 +48,24 @@ import numpy as np
 from sled import radar
 from sled.cli_common import jsonable
 from sled.fileio import atomic_directory
+from sled.simulation import (
+    WORLD_CUP_AIR_DENSITY,
+    WORLD_CUP_AIR_TEMP_C,
+    WORLD_CUP_ICE_TEMP_C,
+    WORLD_CUP_PRESSURE_KPA,
+    RunConfig,
+    air_density,
+    simulate,
+)
 
 # -- published values -------------------------------------------------------------------
 G = radar.G  #: 9.81 m/s^2, as with eq. 5.1 (p. 124)
 A_WORLD_CUP_M2 = 0.342  #: estimated cross-section of the 2-man sleds [m^2] (p. 129, ref. 16)
-RHO_WORLD_CUP = 1.18  #: air density of the World Cup, eq. 5.6 [kg/m^3] (p. 129)
-PRESSURE_WORLD_CUP_PA = 88.64e3  #: Springbank, 3 Dec 2010 (p. 129)
-AIR_TEMP_WORLD_CUP_C = -10.6  #: COP Upper, 3 Dec 2010 (p. 129)
-ICE_TEMP_WORLD_CUP_C = -7.6  #: mean ice temperature of the competition (p. 136, fig. 5.12)
+RHO_WORLD_CUP = WORLD_CUP_AIR_DENSITY  #: air density of the World Cup, eq. 5.6 [kg/m^3] (p. 129)
+PRESSURE_WORLD_CUP_PA = WORLD_CUP_PRESSURE_KPA * 1e3  #: Springbank, 3 Dec 2010 [Pa] (p. 129)
+AIR_TEMP_WORLD_CUP_C = WORLD_CUP_AIR_TEMP_C  #: COP Upper, 3 Dec 2010 [C] (p. 129)
+#: Mean ice temperature of the competition [C] (p. 136, fig. 5.12).
+ICE_TEMP_WORLD_CUP_C = WORLD_CUP_ICE_TEMP_C
 ICE_TEMP_LOW_SPEED_C = -3.4  #: middle of the -2.2 .. -4.6 C of the low-speed days (p. 116)
 MAX_WIND_M_S = 7.0 / 3.6  #: largest wind at the top of the hill, 7 km/h (p. 125)
 
@@ -79,6 +89,8 @@ TABLE_5_1 = {
     "mu1_g": (-6.5e-4, 5.2e-4),  # [1/s]
     "mu0_g": (-2.9e-2, 0.4e-2),  # [m/s^2]
 }
+MU0_TABLE_5_1 = -TABLE_5_1["mu0_g"][0] / G  #: mu0 of table 5.1, -c0 / g [-]
+MU1_TABLE_5_1 = -TABLE_5_1["mu1_g"][0] / G  #: mu1 of table 5.1, -c1 / g [s/m]
 
 #: Table E.3 (p. 217): a_l = A v_rms^2 + B v_rms + C per added mass [kg]. No uncertainty
 #: is published: ``within`` uses the 95 % half-width (1.96 se) of the same regression on
@@ -471,10 +483,8 @@ def oscillation_plan(design: Design) -> list[PlannedRun]:
     return runs
 
 
-def _simulate_speed(run: PlannedRun) -> tuple[np.ndarray, np.ndarray]:
-    """Time [s] and speed magnitude [m/s] of one simulated run."""
-    from sled.simulation import RunConfig, simulate
-
+def _simulate_speed(run: PlannedRun) -> tuple[np.ndarray, np.ndarray, float]:
+    """Time [s], speed magnitude [m/s] and sled mass [kg] of one simulated run."""
     config = RunConfig(
         sled=run.sled,
         added_mass_kg=run.added_mass_kg,
@@ -488,7 +498,8 @@ def _simulate_speed(run: PlannedRun) -> tuple[np.ndarray, np.ndarray]:
         duration_s=run.duration_s,
     )
     result = simulate(config)
-    return result.columns["time_s"], np.abs(result.columns["speed_m_s"])
+    t, v = result.columns["time_s"], np.abs(result.columns["speed_m_s"])
+    return t, v, result.summary["sled_mass_kg"]
 
 
 def _window(run: PlannedRun, t: np.ndarray, v: np.ndarray) -> tuple[float, float]:
@@ -499,21 +510,6 @@ def _window(run: PlannedRun, t: np.ndarray, v: np.ndarray) -> tuple[float, float
         inside = np.flatnonzero((v >= lo) & (v <= hi))
         return float(t[inside[0]]), float(t[inside[-1]])
     return float(t[0] + WORLD_CUP_WINDOW_MARGIN_S), float(t[-1] - WORLD_CUP_WINDOW_MARGIN_S)
-
-
-MANIFEST_HEADER = (
-    "run_id",
-    "file",
-    "station",
-    "slope_deg",
-    "mass_kg",
-    "ice_temp_c",
-    "t_start_s",
-    "t_end_s",
-    "sampling_hz",
-    "air_density_kg_m3",
-    "slope_sd_deg",
-)
 
 
 def write_campaign(
@@ -543,20 +539,15 @@ def write_campaign(
     Returns
     -------
     Path
-        ``manifest.csv`` (format of docs/radar_format.md), written last.
+        ``manifest.csv`` (format of docs/radar_format.md), written last, atomically
+        (:func:`sled.radar.write_manifest`).
     """
-    from models.sled import build_sled_spec
-
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     seeds = np.random.SeedSequence(seed).spawn(len(runs))
-    lines = [
-        "# SYNTHETIC radar campaign: MuJoCo simulator (sled.simulation) + Stalker "
-        "radar model (sled.radar.synthetic_radar), written by sled.validation",
-        ",".join(MANIFEST_HEADER),
-    ]
+    rows = []
     for run, run_seed in zip(runs, seeds, strict=True):
-        t_sim, v_sim = _simulate_speed(run)
+        t_sim, v_sim, mass_kg = _simulate_speed(run)
         t0, t1 = _window(run, t_sim, v_sim)
         quality = {} if noise else {"noise_sd_m_s": 0.0, "precision_m_s": 0.0}
         t, v = radar.synthetic_radar(
@@ -564,30 +555,28 @@ def write_campaign(
         )
         file = f"{run.run_id}.csv"
         radar.write_run_csv(out / file, t, v)
-        _, params = build_sled_spec(run.sled, added_mass_kg=run.added_mass_kg, mass_kg=run.mass_kg)
-        sd = "" if run.slope_sd_deg is None else f"{run.slope_sd_deg:.4g}"
-        lines.append(
-            ",".join(
-                [
-                    run.run_id,
-                    file,
-                    run.station,
-                    f"{run.slope_deg:g}",
-                    f"{params.mass_kg:.6g}",
-                    f"{run.ice_temp_c:g}",
-                    f"{t0:.6f}",
-                    f"{t1:.6f}",
-                    f"{run.sampling_hz:g}",
-                    f"{RHO_WORLD_CUP:g}",
-                    sd,
-                ]
-            )
+        rows.append(
+            {
+                "run_id": run.run_id,
+                "file": file,
+                "station": run.station,
+                "slope_deg": f"{run.slope_deg:g}",
+                "mass_kg": f"{mass_kg:.6g}",
+                "ice_temp_c": f"{run.ice_temp_c:g}",
+                "t_start_s": f"{t0:.6f}",
+                "t_end_s": f"{t1:.6f}",
+                "sampling_hz": f"{run.sampling_hz:g}",
+                "air_density_kg_m3": f"{RHO_WORLD_CUP:g}",
+                "slope_sd_deg": "" if run.slope_sd_deg is None else f"{run.slope_sd_deg:.4g}",
+            }
         )
         if progress is not None:
             progress(1)
-    manifest = out / "manifest.csv"
-    manifest.write_text("\n".join(lines) + "\n", encoding="utf-8")
-    return manifest
+    comment = (
+        "SYNTHETIC radar campaign: MuJoCo simulator (sled.simulation) + Stalker "
+        "radar model (sled.radar.synthetic_radar), written by sled.validation"
+    )
+    return radar.write_manifest(out / "manifest.csv", rows, comments=(comment,))
 
 
 # -- F.A.S.T. friction variants --------------------------------------------------------
@@ -703,8 +692,9 @@ def combined_fit(low_speed, world_cup) -> dict:
     s0 = math.hypot(float(low_speed.line.ci95_halfwidth[1]), 0.1 * abs(y0))
     xs, ys, sig, vrms = [0.0], [y0], [s0], [0.0]
     alpha = world_cup.alpha_kg_m
+    indices = radar.station_indices(world_cup.runs)
     for st in world_cup.stations:
-        idx = [i for i, r in enumerate(world_cup.runs) if r.station == st.station]
+        idx = indices[st.station]
         msq = np.mean([world_cup.fits[i].mean_sq_speed_m2_s2 for i in idx])
         mass = np.mean([world_cup.runs[i].mass_kg for i in idx])
         wind = 2.0 * alpha * math.sqrt(msq) * MAX_WIND_M_S / mass
@@ -744,7 +734,7 @@ def table_5_1_fit(low_speed, world_cup) -> dict:
 
 def _cd(alpha_kg_m: float) -> float:
     """Drag coefficient ``2 alpha / (rho A)`` (eq. 5.7, p. 129)."""
-    return 2.0 * alpha_kg_m / (RHO_WORLD_CUP * A_WORLD_CUP_M2)
+    return radar.drag_area_m2(alpha_kg_m, RHO_WORLD_CUP) / A_WORLD_CUP_M2
 
 
 # -- the register ------------------------------------------------------------------------
@@ -773,9 +763,7 @@ def run_validation(design: Design = FULL, workdir=None, progress=None) -> Valida
     work = Path(workdir)
     variants = fast_variants()
     wc_const = f"constant:{MU_WORLD_CUP}"
-    mu0_51 = -TABLE_5_1["mu0_g"][0] / G
-    mu1_51 = -TABLE_5_1["mu1_g"][0] / G
-    linear_51 = f"linear:{mu0_51:.6g},{mu1_51:.6g}"
+    linear_51 = f"linear:{MU0_TABLE_5_1:.6g},{MU1_TABLE_5_1:.6g}"
     mean_mass = float(np.mean(WORLD_CUP_MASS_KG))
     e3_friction = {m: f"linear:{-c['C'] / G:.6g},{-c['B'] / G:.6g}" for m, c in TABLE_E3.items()}
     plans = {
@@ -797,11 +785,10 @@ def run_validation(design: Design = FULL, workdir=None, progress=None) -> Valida
             design, linear_51, lambda m: -TABLE_5_1["alpha_over_m"][0] * mean_mass, "t51"
         ),
     }
-    frictions = {}
     for name, corr in variants.items():
-        frictions[name] = "fast" if not corr else table_friction(corr, ICE_TEMP_WORLD_CUP_C)
+        friction = "fast" if not corr else table_friction(corr, ICE_TEMP_WORLD_CUP_C)
         plans[f"fast_{name}"] = world_cup_plan(
-            design, frictions[name], lambda m: ALPHA_WORLD_CUP, f"fast-{name}"
+            design, friction, lambda m: ALPHA_WORLD_CUP, f"fast-{name}"
         )
     total = sum(len(p) for p in plans.values())
     done = [0]
@@ -1005,8 +992,6 @@ def _rows(analyses, oscillation_runs, combined, q51, predictions) -> list[Row]:
             note=f"A = {A_WORLD_CUP_M2} m^2, rho = {RHO_WORLD_CUP} kg/m^3",
         ),
     ]
-    from sled.simulation import air_density
-
     rho = air_density(PRESSURE_WORLD_CUP_PA, AIR_TEMP_WORLD_CUP_C)
     rows.append(
         _row(
@@ -1074,8 +1059,8 @@ def _rows(analyses, oscillation_runs, combined, q51, predictions) -> list[Row]:
             C,
             0.18,
             0.02,
-            2 * cf["alpha"] / RHO_WORLD_CUP,
-            2 * cf["alpha_se"] / RHO_WORLD_CUP,
+            radar.drag_area_m2(cf["alpha"], RHO_WORLD_CUP),
+            radar.drag_area_m2(cf["alpha_se"], RHO_WORLD_CUP),
             note=note_cf,
         ),
     ]
@@ -1203,9 +1188,7 @@ def markdown_table(validation: Validation) -> str:
 
 def _line_plot(ax, analysis, thesis_line, label):
     """Runs of an analysis by station, its fit with 95 % band, and the thesis' line."""
-    names = list(dict.fromkeys(run.station for run in analysis.runs))
-    for k, name in enumerate(names):
-        idx = [i for i, run in enumerate(analysis.runs) if run.station == name]
+    for k, (name, idx) in enumerate(radar.station_indices(analysis.runs).items()):
         style = dict(mfc="white", mec="k") if name == "oval" else {}
         if name == "icehouse":
             style = dict(mfc="0.6", mec="k")
@@ -1307,10 +1290,8 @@ def write_figures(validation: Validation, folder) -> list[Path]:
     curves = validation.fast_curves
     speeds = curves["speeds"]
     fig, ax = plt.subplots(figsize=(6.5, 4.5), constrained_layout=True)
-    mu0 = -TABLE_5_1["mu0_g"][0] / G
-    mu1 = -TABLE_5_1["mu1_g"][0] / G
     s0, s1 = TABLE_5_1["mu0_g"][1] / G, TABLE_5_1["mu1_g"][1] / G
-    mean = mu0 + mu1 * speeds
+    mean = MU0_TABLE_5_1 + MU1_TABLE_5_1 * speeds
     band = np.hypot(s0, s1 * speeds)
     ax.plot(speeds, mean, "ko", ms=3, label="table 5.1: mu0 + mu1 v")
     ax.plot(speeds, mean - band, "k--", lw=0.8)

@@ -13,6 +13,7 @@ from hypothesis import strategies as st
 
 from sled import radar
 from sled.cli import main
+from sled.simulation import air_density
 
 EXAMPLE = Path(radar.__file__).parent / "data" / "radar_example" / "manifest.csv"
 WORLD_CUP = {"c1-2": 6.64, "c3-4": 4.59, "c5-6": 8.61, "c8-9": 6.79}  # p. 119, app. E.5
@@ -106,7 +107,7 @@ def test_mu_from_intercept_published(intercept, se, mu, mu_se):
 
 def test_air_density_eq_5_6():
     # Eq. 5.6, p. 128: 88.64 kPa, -10.6 C, R0 = 287 J/kg/K -> 1.18 kg/m^3 (3 digits).
-    assert round(radar.air_density_ideal_gas(88.64e3, -10.6), 2) == 1.18
+    assert round(air_density(88.64e3, -10.6), 2) == 1.18
 
 
 @pytest.mark.parametrize(
