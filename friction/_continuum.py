@@ -70,6 +70,7 @@ import numpy as np
 from numba import njit
 
 from friction import ice
+from friction.fast import groove_melt
 
 #: Version of this solver's numerics; part of every cache key built on it (friction.table).
 SOLVER_VERSION = "continuum-1"
@@ -713,8 +714,6 @@ def groove_shear_force_n(front, rear, corrections, gap_time_s, resolution=None):
     (:func:`strip_profile`), those beyond enter from qll at s0(y) on the contact edge
     d = d_max + ... (p. 205). docs/fast31b.md.
     """
-    from friction.fast import groove_melt
-
     nodes = _nodes(resolution or DEFAULT_RESOLUTION)
     res = nodes.resolution
     f = front

@@ -48,7 +48,14 @@ import numpy as np
 from numba import njit
 
 from friction import ice
-from friction.fast import ShearProblem
+from friction.fast import (
+    ShearProblem,
+    check_corrections,
+    check_groove_clock,
+    groove_melt,
+    groove_surface_excess,
+    refreeze_time_s,
+)
 
 DZ_M = 1.0e-6  #: the listing's step along the contact [m] (p. 88: "dz = 1.e-6")
 DY_M = 1.0e-7  #: the listing's step across the contact [m] (p. 88: "dy = 1.e-7")
@@ -340,8 +347,6 @@ def solve_runner(
     Poirier (2011), eqs. 4.21-4.41, pp. 87-96; listing D.2, pp. 202-208. The contact
     starts at ``problem.entry_penetration_m`` (0 on flat ice, eq. 4.12 for 3.1b).
     """
-    from friction.fast import check_corrections
-
     names = set(check_corrections(corrections))
     dz = ice.positive("dz", dz, "m")
     dy = ice.positive("dy", dy, "m")
@@ -477,13 +482,6 @@ def solve_groove(
     the rear loop runs over l_sr with ``d = dmax + ...`` (p. 205), so every strip within
     y_max enters at the leading edge (``jlast = 0``: z0 set there), the others as in 3.2b.
     """
-    from friction.fast import (
-        check_groove_clock,
-        groove_melt,
-        groove_surface_excess,
-        refreeze_time_s,
-    )
-
     check_groove_clock(groove_clock)
     f = solve_runner(front, corrections, dz=dz, dy=dy)
     melt = groove_melt(

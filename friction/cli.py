@@ -131,11 +131,6 @@ def _group_help(group) -> int:
     return 0
 
 
-def _geometry(args) -> tuple[float, float]:
-    """Constant rocker [m] and cross radius [m] from the command line."""
-    return args.rocker, args.cross_radius * 1e-3
-
-
 def _inputs(ice_temp_c, speed_m_s, rocker_m, cross_radius_mm, front_kg, rear_kg, args) -> dict:
     return {
         "ice_temp_c": float(ice_temp_c),
@@ -266,10 +261,9 @@ def _warm_up(solver: str, inputs: dict) -> None:
 def _cmd_mu(args) -> int:
     from sled.cli_common import print_json, progress_bar
 
-    rocker_m, cross_radius_m = _geometry(args)
     defaults = {
-        "rocker_m": rocker_m,
-        "cross_radius_mm": cross_radius_m * 1e3,
+        "rocker_m": args.rocker,
+        "cross_radius_mm": args.cross_radius,
         "front_load_kg": args.front_load_kg,
         "rear_load_kg": args.rear_load_kg,
     }

@@ -75,19 +75,19 @@ def contact_length_m(depth_m: float, rocker_m: float) -> float:
     return math.sqrt(2.0 * rocker_m * depth_m - depth_m * depth_m)
 
 
-def contact_half_width_m(depth_m, cross_radius_m):
+def contact_half_width_m(depth_m: float, cross_radius_m: float) -> float:
     """Half width of the contact where the runner penetrates ``depth_m``.
 
     Parameters
     ----------
-    depth_m : float or ndarray
+    depth_m : float
         Local penetration d [m] (d_max for the widest point).
     cross_radius_m : float
         Cross-sectional radius rc [m].
 
     Returns
     -------
-    float or ndarray
+    float
         y = sqrt(2 rc d - d^2) [m].
 
     Notes
@@ -95,7 +95,7 @@ def contact_half_width_m(depth_m, cross_radius_m):
     Poirier (2011), eq. 4.5, p. 83; listing ``y_max = sqrt(2.0*r*dmax-dmax*dmax)`` and,
     along the contact, ``y = sqrt(2.0*r*d-d*d)``.
     """
-    return np.sqrt(2.0 * cross_radius_m * depth_m - depth_m * depth_m)
+    return math.sqrt(2.0 * cross_radius_m * depth_m - depth_m * depth_m)
 
 
 def ploughed_area_m2(depth_m: float, cross_radius_m: float) -> float:
@@ -193,8 +193,21 @@ def groove_contact_area_m2(
     ``test = sqrt(2.*rcurve*(dmaxr-dmax)-(dmaxr-dmax)*(dmaxr-dmax))*(y_max +
     sqrt(2.*r*dmaxr-dmaxr*dmaxr))``.
     """
-    y_max = float(contact_half_width_m(groove_depth_m, cross_radius_m))
-    y_maxr = float(contact_half_width_m(depth_m, cross_radius_m))
+    y_max = contact_half_width_m(groove_depth_m, cross_radius_m)
+    return _trapezoid_area_m2(depth_m, groove_depth_m, y_max, rocker_m, cross_radius_m)
+
+
+def _trapezoid_area_m2(
+    depth_m: float, groove_depth_m: float, y_max: float, rocker_m: float, cross_radius_m: float
+) -> float:
+    """:func:`groove_contact_area_m2` given the groove's half width ``y_max`` [m].
+
+    NaN beyond the cross-section (d > 2 rc), as the listing's sqrt of a negative number:
+    the bisection then ends in its ``ValueError`` naming the loads that fit.
+    """
+    if depth_m > 2.0 * cross_radius_m:
+        return math.nan
+    y_maxr = contact_half_width_m(depth_m, cross_radius_m)
     return contact_length_m(depth_m - groove_depth_m, rocker_m) * (y_max + y_maxr)
 
 
@@ -238,9 +251,10 @@ def groove_max_penetration_m(
     """
     dmax = groove_depth_m
     target = normal_load_n / hardness_pa
+    y_max = contact_half_width_m(dmax, cross_radius_m)  # the groove's, fixed
 
     def area(depth: float) -> float:
-        return groove_contact_area_m2(depth, dmax, rocker_m, cross_radius_m)
+        return _trapezoid_area_m2(depth, dmax, y_max, rocker_m, cross_radius_m)
 
     dmaxr = 2.0 * dmax
     test = area(dmaxr)

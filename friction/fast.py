@@ -115,6 +115,15 @@ STANDARD_REAR_MASS_KG = 109.0  #: per rear runner, 2-man sled (p. 197)
 STANDARD_ROCKER_M = 34.0  #: rocker [m] (p. 197)
 STANDARD_CROSS_RADIUS_M = 4.75e-3  #: cross-sectional radius [m] (p. 195)
 
+#: Speeds of the listing's velocity loop [m/s] (listing D.2, p. 201; figs. 4.10, 4.11):
+#: v = 1 m/s, +1.25 m/s while v <= 10 m/s (to 9.75), then 11 m/s, +2.5 m/s up to 41 m/s.
+LISTING_SPEEDS_M_S: tuple[float, ...] = tuple(1.0 + 1.25 * i for i in range(8)) + tuple(
+    11.0 + 2.5 * i for i in range(13)
+)
+#: Ice temperatures of the listing's temperature loop [C] (listing D.2, p. 201:
+#: T_i = -2, dT_i = 4, T_imin = -15).
+LISTING_TEMPS_C: tuple[float, ...] = (-2.0, -6.0, -10.0, -14.0)
+
 
 @dataclass(frozen=True)
 class IceConditions:
@@ -165,7 +174,7 @@ class ShearProblem:
     @property
     def entry_half_width_m(self) -> float:
         """Half width of the contact at the leading edge [m] (0, or y_max of the groove)."""
-        return float(contact.contact_half_width_m(self.entry_penetration_m, self.cross_radius_m))
+        return contact.contact_half_width_m(self.entry_penetration_m, self.cross_radius_m)
 
 
 @dataclass(frozen=True)
@@ -454,7 +463,7 @@ def shear_problem(
         melt_temp_c=ice.pressure_melting_point_c(hardness),
         max_penetration_m=dmax,
         contact_length_m=length,
-        contact_half_width_m=float(contact.contact_half_width_m(dmax, rc)),
+        contact_half_width_m=contact.contact_half_width_m(dmax, rc),
         rocker_m=rocker,
         cross_radius_m=rc,
         base_temp_c=t_i - conditions.base_offset_c,
@@ -536,7 +545,7 @@ def groove_problem(front: ShearProblem, normal_load_n: float) -> ShearProblem:
         front,
         max_penetration_m=dmaxr,
         contact_length_m=contact.contact_length_m(dmaxr - dmax, front.rocker_m),
-        contact_half_width_m=float(contact.contact_half_width_m(dmaxr, rc)),
+        contact_half_width_m=contact.contact_half_width_m(dmaxr, rc),
         entry_penetration_m=dmax,
     )
 
@@ -572,16 +581,27 @@ def refrozen_thickness_m(contact_time_s, gap_time_s: float, problem: ShearProble
     """
     t1 = np.asarray(contact_time_s, dtype=float)
     dt = np.asarray(gap_time_s, dtype=float)
-    fast_flux = (
+    a, b = _refreeze_factors(problem)
+    fast_flux = a * (np.sqrt(t1 + dt) - np.sqrt(t1))
+    slow_flux = b * dt
+    return np.maximum(fast_flux + slow_flux, 0.0) / (ice.RHO_WATER * ice.L_FUSION)
+
+
+def _refreeze_factors(problem: ShearProblem) -> tuple[float, float]:
+    """Conduction factors of the groove's refreeze, A [J/(m^2 s^0.5)] and B [W/m^2].
+
+    Fast conduction (eq. 4.25) has carried A sqrt(t) = 2 (T_m - T_i) sqrt(k_i rho_i c_i /
+    pi) sqrt(t) into the ice a time t after the strip's first contact; slow conduction
+    (eq. 4.24) carries B = k_i (T_i - T_b) / h_ice per unit time. Shared by
+    :func:`refrozen_thickness_m` and :func:`refreeze_time_s`.
+    """
+    a = (
         2.0
         * (problem.melt_temp_c - problem.ice_temp_c)
         * math.sqrt(ice.K_ICE * ice.RHO_ICE * ice.C_ICE / math.pi)
-        * (np.sqrt(t1 + dt) - np.sqrt(t1))
     )
-    slow_flux = (
-        ice.K_ICE * (problem.ice_temp_c - problem.base_temp_c) / problem.ice_thickness_m * dt
-    )
-    return np.maximum(fast_flux + slow_flux, 0.0) / (ice.RHO_WATER * ice.L_FUSION)
+    b = ice.K_ICE * (problem.ice_temp_c - problem.base_temp_c) / problem.ice_thickness_m
+    return a, b
 
 
 def refreeze_time_s(contact_time_s, layer_m, problem: ShearProblem):
@@ -613,12 +633,7 @@ def refreeze_time_s(contact_time_s, layer_m, problem: ShearProblem):
     """
     t1 = np.asarray(contact_time_s, dtype=float)
     layer = np.asarray(layer_m, dtype=float)
-    a = (
-        2.0
-        * (problem.melt_temp_c - problem.ice_temp_c)
-        * math.sqrt(ice.K_ICE * ice.RHO_ICE * ice.C_ICE / math.pi)
-    )
-    b = ice.K_ICE * (problem.ice_temp_c - problem.base_temp_c) / problem.ice_thickness_m
+    a, b = _refreeze_factors(problem)
     c = a * np.sqrt(t1) + b * t1 + layer * ice.RHO_WATER * ice.L_FUSION
     disc = np.sqrt(a * a + 4.0 * b * c)
     with np.errstate(divide="ignore", invalid="ignore"):  # masked below: layer 0, B = 0
@@ -749,6 +764,13 @@ def runner_resistance(
     problem = shear_problem(
         normal_load_n, speed_m_s, ice_temp_c, rocker_m, cross_radius_m, conditions
     )
+    return _solve_runner(normal_load_n, problem, solver, names, options)
+
+
+def _solve_runner(
+    normal_load_n: float, problem: ShearProblem, solver: str, names: tuple[str, ...], options: dict
+) -> RunnerResult:
+    """Solve the shear of one validated runner on flat ice; its :class:`RunnerResult`."""
     shear = _shear_solver(solver)(problem, frozenset(names), **options)
     return _runner_result(normal_load_n, problem, plough_force_n(problem), shear, solver, names)
 
@@ -823,13 +845,14 @@ def sled_mu(
             front, rear, speed_m_s, ice_temp_c, rocker_m, cross_radius_m,
             solver, names, conditions, axle_spacing_m, options,
         )  # fmt: skip
-    kwargs = dict(solver=solver, corrections=names, conditions=conditions, solver_options=options)
     # Validate both runners before the (possibly slow) solves.
-    for load in (front, rear):
+    front_problem, rear_problem = (
         shear_problem(load, speed_m_s, ice_temp_c, rocker_m, cross_radius_m, conditions)
+        for load in (front, rear)
+    )
     return SledResult(
-        front=runner_resistance(front, speed_m_s, ice_temp_c, rocker_m, cross_radius_m, **kwargs),
-        rear=runner_resistance(rear, speed_m_s, ice_temp_c, rocker_m, cross_radius_m, **kwargs),
+        front=_solve_runner(front, front_problem, solver, names, options),
+        rear=_solve_runner(rear, rear_problem, solver, names, options),
     )
 
 

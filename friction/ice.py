@@ -53,7 +53,7 @@ class ValidRange:
     def check(self, value: float) -> float:
         """Return ``value`` as a float, or raise ``ValueError`` naming the valid range."""
         v = float(value)
-        if not (self.low <= v <= self.high) or math.isnan(v):
+        if not (self.low <= v <= self.high):  # also NaN: every comparison is False
             raise ValueError(
                 f"{self.name} = {value!r} {self.unit} is outside the valid range "
                 f"[{self.low:g}, {self.high:g}] {self.unit} ({self.source})"

@@ -110,6 +110,20 @@ class TableGrid:
         """Largest load [N]."""
         return fast.standard_load_n(self.load_max_kg)
 
+    @property
+    def ice_temp_range(self) -> ice.ValidRange:
+        """The ice temperatures the table answers [C]."""
+        return ice.ValidRange(
+            "ice temperature", self.ice_temp_min_c, self.ice_temp_max_c, "C", "friction table grid"
+        )
+
+    @property
+    def load_range(self) -> ice.ValidRange:
+        """The normal loads the table answers [N]."""
+        return ice.ValidRange(
+            "normal load", self.load_min_n, self.load_max_n, "N", "friction table grid"
+        )
+
     def speeds(self) -> np.ndarray:
         """Speed nodes [m/s]."""
         return np.exp(
@@ -127,6 +141,24 @@ class TableGrid:
         """Load nodes [N]."""
         return np.exp(
             np.linspace(math.log(self.load_min_n), math.log(self.load_max_n), self.n_load)
+        )
+
+    def log_axes(self) -> tuple[tuple[float, float], tuple[float, float], tuple[float, float]]:
+        """First node and step of each uniform axis, as the numba kernels take them.
+
+        Returns
+        -------
+        (lv0, dlv), (lt0, dlt), (lf0, dlf) : tuple of (float, float)
+            log(speed) [log(m/s)], log(-ice temperature) [log C] and log(load) [log N]
+            of the first node, and the step between nodes.
+        """
+        lv0, lv1 = math.log(self.speed_min_m_s), math.log(self.speed_max_m_s)
+        lt0, lt1 = self._log_minus_temp_range()
+        lf0, lf1 = math.log(self.load_min_n), math.log(self.load_max_n)
+        return (
+            (lv0, (lv1 - lv0) / (self.n_speed - 1)),
+            (lt0, (lt1 - lt0) / (self.n_ice_temp - 1)),
+            (lf0, (lf1 - lf0) / (self.n_load - 1)),
         )
 
 
@@ -362,11 +394,12 @@ class TemperatureTable:
     def kernel_args(self) -> tuple:
         """Arguments of :func:`eval_runner_2d` before ``(load_n, speed_m_s)``."""
         g = self.grid
+        (lv0, dlv), _, (lf0, dlf) = g.log_axes()
         return (
-            math.log(g.speed_min_m_s),
-            (math.log(g.speed_max_m_s) - math.log(g.speed_min_m_s)) / (g.n_speed - 1),
-            math.log(g.load_min_n),
-            (math.log(g.load_max_n) - math.log(g.load_min_n)) / (g.n_load - 1),
+            lv0,
+            dlv,
+            lf0,
+            dlf,
             g.speed_min_m_s,
             g.speed_max_m_s,
             g.load_min_n,
@@ -383,12 +416,8 @@ class TemperatureTable:
 
 def _check_inputs(grid: TableGrid, load_n: float, speed_m_s: float, ice_temp_c: float) -> None:
     """Raise ``ValueError`` naming the table's range for inputs it cannot answer."""
-    ice.ValidRange(
-        "ice temperature", grid.ice_temp_min_c, grid.ice_temp_max_c, "C", "friction table grid"
-    ).check(ice_temp_c)
-    ice.ValidRange(
-        "normal load", grid.load_min_n, grid.load_max_n, "N", "friction table grid"
-    ).check(load_n)
+    grid.ice_temp_range.check(ice_temp_c)
+    grid.load_range.check(load_n)
     v = float(speed_m_s)
     if not (0.0 <= v <= grid.speed_max_m_s):
         raise ValueError(
@@ -507,14 +536,14 @@ class RunnerFrictionTable:
     def kernel_args(self) -> tuple:
         """Arguments of :func:`eval_runner` before ``(load_n, speed_m_s, ice_temp_c)``."""
         g = self.grid
-        lt0, lt1 = g._log_minus_temp_range()
+        (lv0, dlv), (lt0, dlt), (lf0, dlf) = g.log_axes()
         return (
-            math.log(g.speed_min_m_s),
-            (math.log(g.speed_max_m_s) - math.log(g.speed_min_m_s)) / (g.n_speed - 1),
+            lv0,
+            dlv,
             lt0,
-            (lt1 - lt0) / (g.n_ice_temp - 1),
-            math.log(g.load_min_n),
-            (math.log(g.load_max_n) - math.log(g.load_min_n)) / (g.n_load - 1),
+            dlt,
+            lf0,
+            dlf,
             g.speed_min_m_s,
             g.speed_max_m_s,
             g.ice_temp_min_c,
@@ -547,11 +576,8 @@ class RunnerFrictionTable:
     def at_temperature(self, ice_temp_c: float) -> TemperatureTable:
         """The 2-D (speed, load) table at one ice temperature [C] (:class:`TemperatureTable`)."""
         g = self.grid
-        t = ice.ValidRange(
-            "ice temperature", g.ice_temp_min_c, g.ice_temp_max_c, "C", "friction table grid"
-        ).check(ice_temp_c)
-        lt0, lt1 = g._log_minus_temp_range()
-        dlt = (lt1 - lt0) / (g.n_ice_temp - 1)
+        t = g.ice_temp_range.check(ice_temp_c)
+        _, (lt0, dlt), _ = g.log_axes()
         return TemperatureTable(
             ice_temp_c=t,
             grid=g,

@@ -23,18 +23,23 @@ import json
 import sys
 from pathlib import Path
 
-from tqdm import tqdm
-
 from friction import _reference, fast
+from sled.cli_common import progress_bar
 from sled.fileio import write_text
 
 START, END = "<!-- anomaly-table:start -->", "<!-- anomaly-table:end -->"
 
 
-#: Corrections that change the melt layer: each needs its own reference run. The others
-#: (SUM_CORRECTIONS: a, b, g) change only how the shear is summed and are read off the
-#: same run (friction._reference.ReferenceRun.shear_by_sum_corrections_n).
-DYNAMIC = ("first_contact_z0", "squeeze_floor", "exact_squeeze")
+#: Corrections that change the melt layer: each needs its own reference run (c, e, f:
+#: first_contact_z0, squeeze_floor, exact_squeeze, in the order of CORRECTIONS). The
+#: others (SUM_CORRECTIONS: a, b, g) change only how the shear is summed and are read off
+#: the same run (friction._reference.ReferenceRun.shear_by_sum_corrections_n);
+#: ``narrow_contact`` (d) is measured apart (see :func:`measure`).
+DYNAMIC = tuple(
+    name
+    for name in fast.CORRECTIONS
+    if name not in _reference.SUM_CORRECTIONS and name != "narrow_contact"
+)
 
 
 def _sled(t, v, dynamic) -> tuple[dict, int]:
@@ -112,7 +117,7 @@ def write_between_markers(doc: Path, text: str) -> None:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--temps", type=float, nargs="+", default=[-2.0, -6.0, -10.0, -14.0])
+    ap.add_argument("--temps", type=float, nargs="+", default=list(fast.LISTING_TEMPS_C))
     ap.add_argument("--speeds", type=float, nargs="+", default=[1.0, 11.0, 21.0, 31.0, 41.0])
     ap.add_argument("--doc", type=Path, default=Path("docs/fast_anomalies.md"))
     ap.add_argument("--json", type=Path, help="also save the raw mu values here")
@@ -122,17 +127,11 @@ def main(argv=None) -> int:
     if args.from_json:
         results = json.loads(args.from_json.read_text())
     else:
-        with tqdm(total=None, file=sys.stderr, desc="reference runs") as bar:
-
-            def progress(n, total):
-                bar.total = total
-                bar.n = n
-                bar.refresh()
-
+        with progress_bar("reference runs") as progress:
             results = measure(args.temps, args.speeds, progress)
     text = table(results)
     if args.json:
-        args.json.write_text(json.dumps(results, indent=1))
+        write_text(args.json, json.dumps(results, indent=1))
     print(text)
     if not args.print_only:
         write_between_markers(args.doc, text)

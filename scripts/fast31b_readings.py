@@ -37,14 +37,14 @@ import sys
 from pathlib import Path
 
 import numpy as np
-from tqdm import tqdm
 
 from friction import fast
+from sled.cli_common import progress_bar
 from sled.fileio import save_figure, write_text
 
 #: The listing's speeds above 10 m/s (p. 201: dv = 2.5 m/s once v > 10).
-SPORT_SPEEDS = [11.0 + 2.5 * i for i in range(13)]
-TEMPS = [-2.0, -6.0, -10.0, -14.0]
+SPORT_SPEEDS = [v for v in fast.LISTING_SPEEDS_M_S if v > 10.0]
+TEMPS = list(fast.LISTING_TEMPS_C)
 PUBLISHED = -0.035  #: p. 103
 
 #: label -> (solver, solver options of 3.1b, solver options of 3.2b, axle spacing [m])
@@ -174,13 +174,7 @@ def main(argv=None) -> int:
         rows = from_csv(args.from_csv)
     else:
         speeds = [11.0, 26.0, 41.0] if args.quick else args.speeds
-        with tqdm(total=None, file=sys.stderr, desc="sled evaluations") as bar:
-
-            def progress(n, total):
-                bar.total = total
-                bar.n = n
-                bar.refresh()
-
+        with progress_bar("sled evaluations") as progress:
             rows = measure(args.temps, speeds, args.readings, progress)
     print(summary(rows))
     if args.out:

@@ -24,6 +24,7 @@ import json
 import sys
 from pathlib import Path
 
+from friction.fast import LISTING_SPEEDS_M_S, LISTING_TEMPS_C
 from friction.sweep import (
     evaluate_point,
     plot_mu_curves,
@@ -32,11 +33,11 @@ from friction.sweep import (
     write_table,
 )
 
-#: Speed grid of the D.2 listing's velocity loop (p. 201): v = 1 m/s, +1.25 m/s up to
-#: 10 m/s, then +2.5 m/s up to vmax = 43 m/s.
-THESIS_SPEEDS = [1.0 + 1.25 * i for i in range(9)] + [11.0 + 2.5 * i for i in range(1, 13)]
-#: T_i = -2, -6, -10, -14 C (listing: T_i = -2, dT_i = 4, T_imin = -15).
-THESIS_TEMPS = [-2.0, -6.0, -10.0, -14.0]
+#: Speed grid of the D.2 listing's velocity loop (p. 201): 1 to 9.75 m/s by 1.25, then
+#: 11 to 41 m/s by 2.5 (friction.fast.LISTING_SPEEDS_M_S).
+THESIS_SPEEDS = list(LISTING_SPEEDS_M_S)
+#: T_i = -2, -6, -10, -14 C (friction.fast.LISTING_TEMPS_C, p. 201).
+THESIS_TEMPS = list(LISTING_TEMPS_C)
 #: "reducing ... the velocity resolution" for the relative-change maps (p. 103).
 MAP_SPEEDS = [1.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 35.0, 40.0]
 #: Fig. 4.16: -2 to -24 C; the text reads minima at -10 C (31 m/s) and -19 C (41 m/s).

@@ -29,11 +29,11 @@ from friction import fast
 from sled.fileio import save_figure
 
 #: The listing's speed loop, p. 201: v = 1 step 1.25 while v <= 10, then step 2.5 to 41.
-LISTING_SPEEDS = tuple(np.concatenate([1.0 + 1.25 * np.arange(8), 11.0 + 2.5 * np.arange(13)]))
+LISTING_SPEEDS = fast.LISTING_SPEEDS_M_S
 
 FIGURES = {
-    "fig_4_11_mu_speed.png": ((-2.0, -6.0, -10.0, -14.0), "Fig. 4.11"),
-    "fig_4_16_mu_speed.png": ((-2.0, -6.0, -10.0, -14.0, -18.0, -22.0, -24.0), "Fig. 4.16"),
+    "fig_4_11_mu_speed.png": (fast.LISTING_TEMPS_C, "Fig. 4.11"),
+    "fig_4_16_mu_speed.png": ((*fast.LISTING_TEMPS_C, -18.0, -22.0, -24.0), "Fig. 4.16"),
 }
 
 
